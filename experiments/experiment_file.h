@@ -2,7 +2,7 @@
 //
 //   name = "thesis-dynamic"                  # default: the file's name without .toml
 //   scenarios = ["../scenarios/dynamic-map1.toml", "../scenarios/dynamic-map2.toml"]
-//   planners = ["iterated-rrt"]              # names from `replan list-planners`
+//   planners = ["rrt-connect"]              # names from `replan list-planners`
 //   runs = 10                                # optional: overrides each scenario's runs
 //
 // Scenario files are relative to the experiment file; a sweep file stands for all of its

@@ -5,7 +5,7 @@
 #include "planners/drrt.h"
 #include "planners/epn.h"
 #include "planners/errt.h"
-#include "planners/iterated_rrt.h"
+#include "planners/rrt_connect.h"
 #include "planners/mprrt.h"
 #include "planners/multistage.h"
 #include "planners/ret.h"
@@ -17,7 +17,7 @@ namespace replan::planners {
 
 const std::vector<PlannerDescription>& planner_catalogue() {
   static const std::vector<PlannerDescription> catalogue{
-      iterated_rrt_description(), rrt_description(),        retraction_rrt_description(), errt_description(),
+      rrt_connect_description(), rrt_description(),        retraction_rrt_description(), errt_description(),
       drrt_adv_description(),     drrt_noadv_description(), mprrt_adv_description(),      mprrt_noadv_description(),
       ret_description(),          epn_description(),        rrt_epn_description(),        multistage_description(),
   };

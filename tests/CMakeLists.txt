@@ -23,7 +23,7 @@ function(add_cli_failure name expected_error)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 add_cli_failure(unknown_scenario_key "unknown_key.toml:3: .*robot_sped"
-                run tests/data/scenarios/unknown_key.toml --planner iterated-rrt)
+                run tests/data/scenarios/unknown_key.toml --planner rrt-connect)
 add_cli_failure(unknown_planner "no planner named 'rrt-magic'"
                 run data/scenarios/static-map1.toml --planner rrt-magic)
 add_cli_failure(bad_map "truncated.rmap:[0-9]+: "
@@ -33,7 +33,7 @@ add_cli_failure(experiment_unknown_planner "unknown-planner.toml:3: no planner n
 add_cli_failure(experiment_bad_shard "shard '3/2' needs 1 <= K <= N"
                 experiment tests/data/experiments/tiny.toml --out ${CMAKE_CURRENT_BINARY_DIR}/refused --shard 3/2)
 add_test(NAME cli_list_planners COMMAND replan list-planners)
-set_tests_properties(cli_list_planners PROPERTIES PASS_REGULAR_EXPRESSION "iterated-rrt")
-add_test(NAME cli_run_prints_a_record COMMAND replan run data/scenarios/static-map1.toml --planner iterated-rrt
+set_tests_properties(cli_list_planners PROPERTIES PASS_REGULAR_EXPRESSION "rrt-connect")
+add_test(NAME cli_run_prints_a_record COMMAND replan run data/scenarios/static-map1.toml --planner rrt-connect
          --run 1 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_run_prints_a_record PROPERTIES PASS_REGULAR_EXPRESSION "\"success\": true")

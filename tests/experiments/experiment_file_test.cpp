@@ -39,9 +39,9 @@ TEST_CASE("an experiment file names its scenarios, a sweep standing for all of i
   const auto tiny = read_experiment_file(experiment("tiny"));
   CHECK(tiny.name == "tiny");
   CHECK(tiny.file.is_absolute());
-  CHECK_THAT(tiny.contents, Catch::Contains("planners = [\"iterated-rrt\"]"));
+  CHECK_THAT(tiny.contents, Catch::Contains("planners = [\"rrt-connect\"]"));
   REQUIRE(tiny.planners.size() == 1);
-  CHECK(tiny.planners[0]->name == "iterated-rrt");
+  CHECK(tiny.planners[0]->name == "rrt-connect");
   std::vector<std::string> names;
   for (const auto& scenario : tiny.scenarios) {
     names.push_back(scenario.name);

@@ -51,6 +51,6 @@ TEST_CASE("a table for an unregistered planner is refused", "[parameters]") {
   // "probe" is not in the catalogue.
   CHECK_THROWS_AS(check_planner_names(with_settings({{"bias", {0.1, 9}}})), ScenarioError);
   Scenario fine;
-  fine.planner_parameters["iterated-rrt"] = {};
+  fine.planner_parameters["rrt-connect"] = {};
   CHECK_NOTHROW(check_planner_names(fine));
 }

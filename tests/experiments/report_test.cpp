@@ -40,7 +40,7 @@ std::string contents(const fs::path& file) {
 
 // runs-small.csv holds, in dynamic-map1, six runs of multistage (run 3 fails; run 1
 // touches an obstacle) and seven of drrt-adv (run 4 fails, run 2 touches, run 6 threw),
-// and three failed runs of iterated-rrt in "tiny". Expected values by hand; those marked
+// and three failed runs of rrt-connect in "tiny". Expected values by hand; those marked
 // python3 from an independent Python transcription (see statistics_test.cpp).
 TEST_CASE("the summary's statistics of a small fixed runs.csv", "[report]") {
   const Summary summary = summarize(read_runs_file(small_runs), std::nullopt);
@@ -82,7 +82,7 @@ TEST_CASE("the summary's statistics of a small fixed runs.csv", "[report]") {
   CHECK(drrt.versus_reference->z == Approx(2 / std::sqrt(3.375)));
   CHECK(drrt.versus_reference->p_two_sided == Approx(0.2763029173374835).epsilon(1e-9));  // python3
 
-  const PlannerSummary& tiny = cell(summary, "tiny", "iterated-rrt");
+  const PlannerSummary& tiny = cell(summary, "tiny", "rrt-connect");
   CHECK(*tiny.success_rate() == 0);
   CHECK(*tiny.collision_checks_mean == 501);
   CHECK_FALSE(tiny.time_mean);
@@ -112,7 +112,7 @@ TEST_CASE("replan report writes summary.csv, summary.md and a LaTeX table per sc
   CHECK_THAT(csv, Catch::StartsWith("scenario,planner,runs,errors,success_rate,"));
   CHECK_THAT(csv, Catch::Contains("\ndynamic-map1,drrt-adv,6,1,83.33333333333333,"));
   CHECK_THAT(csv, Catch::Contains(",multistage,4,1.0886621079036347,0.2763029173374835\n"));
-  CHECK_THAT(csv, Catch::Contains("\ntiny,iterated-rrt,3,0,0,501,41,,,,,,0,,,,\n"));
+  CHECK_THAT(csv, Catch::Contains("\ntiny,rrt-connect,3,0,0,501,41,,,,,,0,,,,\n"));
 
   const std::string markdown = contents(folder / "summary.md");
   CHECK_THAT(markdown, Catch::Contains("## dynamic-map1"));

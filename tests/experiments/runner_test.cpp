@@ -203,7 +203,7 @@ TEST_CASE("the output folder describes itself", "[runner]") {
   CHECK(corridor.keys.at("cutoff_seconds") == "5.0");
   CHECK(corridor.keys.at("tick_seconds") == "0.05");
   CHECK(corridor.keys.at("environment") == "\"partially-known\"");
-  CHECK(corridor.planners.contains("iterated-rrt"));
+  CHECK(corridor.planners.contains("rrt-connect"));
   CHECK(manifest->scenarios.at("tiny-speeds-200").keys.at("robot_speed") == "200.0");
 
   run("tiny", out);

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "planners/iterated_rrt.h"
+#include "planners/rrt_connect.h"
 #include "planners/planner_catalogue.h"
 
 using replan::experiments::ClockMode;
@@ -45,7 +45,7 @@ Scenario dynamic_map1() {
   return scenario;
 }
 
-const PlannerDescription& baseline() { return *replan::planners::find_planner("iterated-rrt"); }
+const PlannerDescription& baseline() { return *replan::planners::find_planner("rrt-connect"); }
 
 std::string trace_of(const Scenario& scenario, int run, RunRecord& record) {
   std::ostringstream trace;

@@ -110,7 +110,7 @@ TEST_CASE("DRRT finds certified paths on both thesis maps", "[drrt]") {
 }
 
 TEST_CASE("DRRT repairs a path an obstacle cuts with fewer checks than replanning from scratch", "[drrt]") {
-  const PlannerDescription& from_scratch = *replan::planners::find_planner("iterated-rrt");
+  const PlannerDescription& from_scratch = *replan::planners::find_planner("rrt-connect");
   const PlannerDescription drrt = drrt_noadv_description();
   constexpr int seeds = 30;
   std::uint64_t drrt_checks = 0;

@@ -1,10 +1,10 @@
-#include "planners/iterated_rrt.h"
+#include "planners/rrt_connect.h"
 
 namespace replan::planners {
 
-IteratedRrt::IteratedRrt(PlannerSetup setup) : setup_(std::move(setup)) {}
+RrtConnect::RrtConnect(PlannerSetup setup) : setup_(std::move(setup)) {}
 
-void IteratedRrt::plan(const PlanningContext& context, const Budget& budget) {
+void RrtConnect::plan(const PlanningContext& context, const Budget& budget) {
   if (!path_.empty()) {
     if (path_.is_free(context.known)) return;
     path_.clear();
@@ -24,15 +24,15 @@ void IteratedRrt::plan(const PlanningContext& context, const Budget& budget) {
   }
 }
 
-void IteratedRrt::append_tree_edges(std::vector<geometry::Segment>& out) const {
+void RrtConnect::append_tree_edges(std::vector<geometry::Segment>& out) const {
   if (search_) search_->append_edges(out);
 }
 
-PlannerDescription iterated_rrt_description() {
-  return {"iterated-rrt",
-          "replans from scratch with the thesis's RRT-Connect variant whenever the path is blocked",
+PlannerDescription rrt_connect_description() {
+  return {"rrt-connect",
+          "the thesis's RRT-Connect; replans from scratch whenever the path is blocked",
           {},
-          [](PlannerSetup setup) { return std::make_unique<IteratedRrt>(std::move(setup)); }};
+          [](PlannerSetup setup) { return std::make_unique<RrtConnect>(std::move(setup)); }};
 }
 
 }  // namespace replan::planners
