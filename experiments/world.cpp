@@ -57,7 +57,8 @@ geometry::ObstacleId World::moving_id(std::size_t index) const {
 }
 
 void World::advance(const RobotMotion& robot_motion) {
-  changes_ = {};
+  // Every obstacle is listed once, from where the planner last saw it to where it is now.
+  const bool moves_unseen = !changes_.moved.empty();
   std::vector<geometry::Box> moving_before(motion_.size());
   for (std::size_t i = 0; i < motion_.size(); ++i) moving_before[i] = motion_.footprint(i);
   motion_.advance(tick_seconds_);
@@ -65,7 +66,11 @@ void World::advance(const RobotMotion& robot_motion) {
   for (std::size_t i = 0; i < motion_.size(); ++i) {
     const geometry::Box after = motion_.footprint(i);
     known_.set_moving(moving_id(i), after);
-    changes_.moved.push_back({moving_id(i), moving_before[i], after});
+    if (moves_unseen) {
+      changes_.moved[i].after = after;
+    } else {
+      changes_.moved.push_back({moving_id(i), moving_before[i], after});
+    }
   }
   robot_ = robot_motion.end();
   ++ticks_;

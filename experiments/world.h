@@ -37,8 +37,11 @@ class World {
 
   const geometry::Map& map() const { return map_; }
   const geometry::CollisionChecker& known() const { return known_; }
-  // What became known or moved during the last tick (the initial sensing before the first).
+  // What became known or moved since the planner last saw the changes (the initial sensing
+  // before the first call). They pile up over ticks the planner skips, as when an overrun
+  // stalls it in wall-clock mode, so a repair planner never misses an obstacle.
   const planners::WorldChanges& changes() const { return changes_; }
+  void forget_changes() { changes_ = {}; }
   geometry::Point robot() const { return robot_; }
   // Simulated seconds: ticks times the tick length, never a running sum that drifts.
   double now() const { return static_cast<double>(ticks_) * tick_seconds_; }
