@@ -61,7 +61,7 @@ ExperimentOutcome run_experiment(const ExperimentOptions& options, std::ostream&
   write_manifest(manifest, options.out);
 
   ProgressLine progress(log, outcome.planned, outcome.skipped, style);
-  const RunnerCounts counts = run_all(pending, invocation.jobs, runs_file, progress);
+  const RunnerCounts counts = run_all(pending, invocation.jobs, options.guards, runs_file, progress);
   outcome.done = counts.done;
   outcome.failures = counts.failures;
 

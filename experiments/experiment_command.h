@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "experiments/experiment_progress.h"
+#include "experiments/experiment_runner.h"
 
 namespace replan::experiments {
 
@@ -19,6 +20,7 @@ struct ExperimentOptions {
   std::size_t jobs = 0;              // 0: one per hardware thread
   std::optional<std::string> shard;  // "K/N"
   bool resume = true;                // false: discard the rows DIR holds and start afresh
+  RunGuards guards;                  // per run; rows that met one are kept on resume
 };
 
 struct ExperimentOutcome {

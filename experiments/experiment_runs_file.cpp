@@ -40,6 +40,11 @@ std::optional<int> parse_run(const std::string& text) {
   return run;
 }
 
+bool is_failure(std::string_view status) {
+  return status.starts_with(status_error_prefix) || status.starts_with(status_crashed_prefix) ||
+         status.starts_with(status_timeout_prefix);
+}
+
 // The rows of the complete lines of a runs.csv (every line ended by '\n').
 std::vector<RunRow> parse_rows(std::string_view text, const fs::path& file) {
   std::vector<RunRow> rows;
@@ -64,8 +69,8 @@ std::vector<RunRow> parse_rows(std::string_view text, const fs::path& file) {
            "has " + std::to_string(fields->size()) + " fields, not " + std::to_string(runs_file_columns().size()));
     }
     if (!parse_run((*fields)[run_column])) fail(file, line_number, "run is not a run index");
-    if (const std::string& status = fields->back(); status != status_ok && !status.starts_with(status_error_prefix)) {
-      fail(file, line_number, "status is '" + status + "', neither ok nor an error");
+    if (const std::string& status = fields->back(); status != status_ok && !is_failure(status)) {
+      fail(file, line_number, "status is '" + status + "', neither ok nor an error, a crash or a timeout");
     }
     RunRow row{std::move(*fields)};
     if (!keys.insert(row.key()).second) {
@@ -109,14 +114,18 @@ RunRow ok_row(const RunRecord& record) {
   return row;
 }
 
-RunRow error_row(const RunKey& key, std::uint64_t seed, std::string_view message) {
+RunRow failed_row(const RunKey& key, std::uint64_t seed, std::string status) {
   RunRow row{std::vector<std::string>(runs_file_columns().size())};
   row.values[scenario_column] = key.scenario;
   row.values[planner_column] = key.planner;
   row.values[run_column] = std::to_string(key.run);
   row.values[seed_column] = std::to_string(seed);
-  row.values.back() = std::string(status_error_prefix) + std::string(message);
+  row.values.back() = std::move(status);
   return row;
+}
+
+RunRow error_row(const RunKey& key, std::uint64_t seed, std::string_view message) {
+  return failed_row(key, seed, std::string(status_error_prefix) + std::string(message));
 }
 
 std::vector<RunRow> read_runs_file(const fs::path& file) {

@@ -1,5 +1,6 @@
 // runs.csv, the results of an experiment: one row per run, the columns of a RunRecord and
-// a `status` ("ok", or "error: " and what went wrong). Rows are appended as runs finish,
+// a `status`: "ok", or a failure: "error: " and what the run threw, "crashed: " and how
+// its process died, "timeout: " and the limit it ran over. Rows are appended as runs finish,
 // one write each, so a killed experiment leaves complete rows and at most one partial
 // last line, which reopening drops. Rows are keyed by (scenario, planner, run).
 #pragma once
@@ -31,6 +32,8 @@ std::size_t runs_file_column(std::string_view name);
 
 inline constexpr std::string_view status_ok = "ok";
 inline constexpr std::string_view status_error_prefix = "error: ";
+inline constexpr std::string_view status_crashed_prefix = "crashed: ";
+inline constexpr std::string_view status_timeout_prefix = "timeout: ";
 
 struct RunRow {
   std::vector<std::string> values;  // one per column of runs_file_columns()
@@ -41,7 +44,10 @@ struct RunRow {
 };
 
 RunRow ok_row(const RunRecord& record);
-// A run that threw: its key and seed, the message as its status, every measurement empty.
+// A run that failed: its key and seed, `status` (a failure prefix and what happened),
+// every measurement empty.
+RunRow failed_row(const RunKey& key, std::uint64_t seed, std::string status);
+// A run that threw: a failed row with the message after status_error_prefix.
 RunRow error_row(const RunKey& key, std::uint64_t seed, std::string_view message);
 
 // Reads runs.csv strictly: the header must be runs_file_columns(), every row complete

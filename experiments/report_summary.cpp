@@ -125,7 +125,7 @@ std::optional<double> PlannerSummary::success_without_contact_rate() const {
 }
 
 Summary summarize(const std::vector<RunRow>& rows, const std::optional<std::string>& requested_reference) {
-  // (scenario, planner) -> its finished runs, and how many threw.
+  // (scenario, planner) -> its finished runs, and how many failed (threw, crashed or timed out).
   std::map<std::pair<std::string, std::string>, std::vector<RunMeasures>> runs;
   std::map<std::pair<std::string, std::string>, std::size_t> errors;
   std::set<std::string> planners;
