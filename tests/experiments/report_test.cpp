@@ -10,16 +10,17 @@
 #include "experiments/experiment_runs_file.h"
 #include "experiments/report_summary.h"
 #include "experiments/report_thesis.h"
+#include "support/test_files.h"
 
 namespace fs = std::filesystem;
 using replan::experiments::PlannerSummary;
 using replan::experiments::read_runs_file;
 using replan::experiments::summarize;
 using replan::experiments::Summary;
+using replan::test_support::contents;
+using replan::test_support::source;
 
 namespace {
-
-fs::path source(const std::string& relative) { return fs::path(REPLAN_SOURCE_DIR) / relative; }
 
 const fs::path small_runs = source("tests/data/experiments/runs-small.csv");
 
@@ -29,11 +30,6 @@ const PlannerSummary& cell(const Summary& summary, const std::string& scenario, 
   }
   FAIL("no row for " << planner << " in " << scenario);
   throw std::logic_error("unreachable");
-}
-
-std::string contents(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "experiments/experiment_csv.h"
 #include "experiments/experiment_manifest.h"
 #include "experiments/experiment_runs_file.h"
+#include "support/test_files.h"
 
 namespace fs = std::filesystem;
 using replan::experiments::ExperimentOptions;
@@ -22,6 +23,7 @@ using replan::experiments::ProgressLine;
 using replan::experiments::read_manifest;
 using replan::experiments::read_runs_file;
 using replan::experiments::RunsFileWriter;
+using replan::test_support::contents;
 
 namespace {
 
@@ -62,11 +64,6 @@ std::vector<std::vector<std::string>> rows_of(const fs::path& folder) {
   }
   std::ranges::sort(rows);
   return rows;
-}
-
-std::string contents(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 void overwrite(const fs::path& file, const std::string& text) {
@@ -179,6 +176,12 @@ TEST_CASE("a run that throws is a row with an error status", "[runner]") {
     CHECK(row.value("seed") == "1");
     CHECK(row.value("success").empty());
   }
+  // A failed run is a result like any other: resuming keeps it rather than retrying it.
+  const std::string before = contents(out / "runs.csv");
+  const ExperimentOutcome resumed = run("start-in-wall", out);
+  CHECK(resumed.skipped == 2);
+  CHECK(resumed.done == 0);
+  CHECK(contents(out / "runs.csv") == before);
 }
 
 TEST_CASE("the output folder describes itself", "[runner]") {
