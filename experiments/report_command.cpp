@@ -1,10 +1,14 @@
 #include "experiments/report_command.h"
 
+#include <fstream>
 #include <optional>
+#include <stdexcept>
+#include <vector>
 
 #include "experiments/experiment_runs_file.h"
 #include "experiments/report_latex.h"
 #include "experiments/report_markdown.h"
+#include "experiments/report_rankings.h"
 #include "experiments/report_summary.h"
 #include "experiments/report_thesis.h"
 
@@ -21,6 +25,14 @@ void write_report(const ReportOptions& options) {
     thesis.emplace(options.thesis_reference);
   }
   write_summary_markdown(summary, thesis ? &*thesis : nullptr, runs_file, options.folder / "summary.md");
+  const std::vector<RankingComparison> rankings =
+      thesis ? compare_rankings(summary, *thesis) : std::vector<RankingComparison>{};
+  if (thesis) {
+    std::ofstream markdown(options.folder / "summary.md", std::ios::binary | std::ios::app);
+    write_rankings_markdown(rankings, markdown);
+    if (!markdown.flush()) throw std::runtime_error((options.folder / "summary.md").string() + ": cannot be written");
+  }
+  write_rankings_latex(rankings, options.folder / "rankings.tex");
 
   const fs::path tables = options.folder / "tables";
   fs::create_directories(tables);

@@ -1,0 +1,77 @@
+#include "experiments/paper_command.h"
+
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "experiments/external_program.h"
+#include "experiments/figure_command.h"
+#include "experiments/report_command.h"
+#include "support/test_files.h"
+
+namespace fs = std::filesystem;
+using replan::test_support::contents;
+using replan::test_support::fresh_folder;
+using replan::test_support::source;
+
+namespace {
+
+bool tools_present() {
+  if (replan::experiments::find_program("pdflatex") && replan::experiments::find_program("gnuplot")) return true;
+  WARN("pdflatex or gnuplot is not installed: the paper is not built");
+  return false;
+}
+
+}  // namespace
+
+// runs-small.csv has dynamic-map1, one of the thesis's settings, so the paper gets its
+// table, box plot and rankings from the report; the other settings' places say they are
+// not in this folder.
+TEST_CASE("replan paper sets the paper around a report's tables and figures", "[paper]") {
+  if (!tools_present()) return;
+  const fs::path folder = fresh_folder("paper");
+  fs::copy_file(source("tests/data/experiments/runs-small.csv"), folder / "runs.csv");
+  replan::experiments::ReportOptions report;
+  report.folder = folder;
+  report.thesis_reference = source("data/reference");
+  replan::experiments::write_report(report);
+  replan::experiments::write_figures({folder, source("experiments/plots"), source("data/reference")});
+
+  const fs::path pdf = replan::experiments::build_paper({folder, source("paper")});
+  CHECK(pdf == folder / "paper.pdf");
+  CHECK_THAT(contents(pdf), Catch::StartsWith("%PDF"));
+  CHECK_THAT(contents(folder / "paper/facts.tex"), Catch::Contains("\\newcommand\\resultsruns{16}"));
+  const std::string log = contents(folder / "paper/replan.log");
+  CHECK_THAT(log, Catch::Contains("tables/dynamic-map1.tex") && Catch::Contains("figures/times-dynamic-map1.pdf") &&
+                      Catch::Contains("rankings.tex"));
+  // Every reference resolved on the second run, and no table is wider than the text.
+  CHECK_THAT(log, !Catch::Contains("There were undefined references") && !Catch::Contains("Overfull \\hbox"));
+  if (replan::experiments::find_program("pdftotext")) {
+    replan::experiments::run_program({"pdftotext", "paper.pdf", "paper.txt"}, folder, folder / "pdftotext.log");
+    const std::string text = contents(folder / "paper.txt");
+    CHECK_THAT(text, Catch::Contains("Results in dynamic-map1"));
+    CHECK_THAT(text, Catch::Contains("partially-known-map2.tex is not in this results folder"));
+  }
+  fs::remove_all(folder);
+}
+
+TEST_CASE("replan paper refuses a folder without a report, and names TeX's error", "[paper]") {
+  if (!tools_present()) return;
+  const fs::path folder = fresh_folder("paper-refused");
+  CHECK_THROWS_WITH(replan::experiments::build_paper({folder, source("paper")}),
+                    Catch::Contains("tables does not exist: run `replan report"));
+
+  fs::create_directories(folder / "tables");
+  fs::copy_file(source("tests/data/experiments/runs-small.csv"), folder / "runs.csv");
+  const fs::path broken = folder / "broken-source";
+  fs::create_directories(broken);
+  std::ofstream(broken / "replan.tex")
+      << "\\documentclass{article}\n\\begin{document}\n\\nosuchmacro\n\\end{document}\n";
+  CHECK_THROWS_WITH(replan::experiments::build_paper({folder, broken}),
+                    Catch::Contains("the paper does not compile: ./replan.tex:3: Undefined control sequence") &&
+                        Catch::Contains("pdflatex.log"));
+  fs::remove_all(folder);
+}

@@ -1,0 +1,95 @@
+#include "experiments/reproduce_command.h"
+
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "experiments/experiment_file.h"
+#include "experiments/experiment_runs_file.h"
+#include "experiments/external_program.h"
+#include "support/test_files.h"
+
+namespace fs = std::filesystem;
+using replan::experiments::ReproduceOptions;
+using replan::test_support::source;
+
+namespace {
+
+ReproduceOptions bundled_options() {
+  ReproduceOptions options;
+  options.experiment_folder = source("data/experiments");
+  options.thesis_reference = source("data/reference");
+  options.plots = source("experiments/plots");
+  options.paper = source("paper");
+  return options;
+}
+
+std::size_t total_runs(const std::vector<fs::path>& files) {
+  std::size_t runs = 0;
+  for (const fs::path& file : files) {
+    const auto experiment = replan::experiments::read_experiment_file(file);
+    for (const auto& scenario : experiment.scenarios) {
+      runs += static_cast<std::size_t>(scenario.runs) * experiment.planners.size();
+    }
+  }
+  return runs;
+}
+
+}  // namespace
+
+TEST_CASE("the quick and the full reproduction run the bundled experiment files", "[reproduce]") {
+  ReproduceOptions options = bundled_options();
+  options.quick = true;
+  const auto quick = replan::experiments::reproduction_files(options);
+  CHECK(replan::experiments::reproduction_folder(options) == fs::path("results/quick"));
+  // Five settings and five sweep counts, six planners, ten runs each.
+  CHECK(total_runs(quick) == 10 * 6 * 10);
+  options.quick = false;
+  const auto full = replan::experiments::reproduction_files(options);
+  CHECK(replan::experiments::reproduction_folder(options) == fs::path("results/full"));
+  CHECK(full.size() == 4);
+  CHECK(total_runs(full) == 10 * 6 * 100);  // as the thesis: 100 runs per planner
+  options.out = "elsewhere";
+  CHECK(replan::experiments::reproduction_folder(options) == fs::path("elsewhere"));
+}
+
+// The whole pipeline on the runner's tiny experiment: twelve runs of a few milliseconds.
+TEST_CASE("replan reproduce runs the experiments, then the report, figures and paper", "[reproduce]") {
+  if (!replan::experiments::find_program("gnuplot") || !replan::experiments::find_program("pdflatex")) {
+    WARN("gnuplot or pdflatex is not installed: reproduce is not run");
+    return;
+  }
+  const fs::path folder = fs::temp_directory_path() / ("replan-reproduce-" + std::to_string(::getpid()));
+  fs::remove_all(folder);
+  ReproduceOptions options = bundled_options();
+  options.experiments = {source("tests/data/experiments/tiny.toml")};
+  options.out = folder;
+  options.jobs = 2;
+  std::ostringstream out;
+  std::ostringstream log;
+  replan::experiments::reproduce(options, out, log, replan::experiments::ProgressLine::Style::log_lines);
+
+  CHECK(replan::experiments::read_runs_file(folder / "runs.csv").size() == 12);
+  CHECK_THAT(out.str(), Catch::Contains("(12 runs: 0 from before, 12 made now, of which 0 failed)"));
+  CHECK_THAT(out.str(), Catch::Contains((folder / "paper.pdf").string()));
+  for (const char* file : {"manifest.toml", "summary.md", "summary.csv", "rankings.tex", "tables/tiny-corridor.tex",
+                           "figures/times-tiny-corridor.svg", "figures/times-tiny-walled-goal.pdf",
+                           "figures/tiny-speeds-times.svg", "figures/tiny-speeds-success.pdf", "paper.pdf"}) {
+    CHECK(fs::exists(folder / file));
+  }
+  // The sweep's axis names the key the manifest shows varying.
+  std::ifstream sweep(folder / "figures/data/tiny-speeds.dat");
+  std::string heading;
+  std::getline(sweep, heading);
+  CHECK_THAT(heading, Catch::Contains("(robot_speed)"));
+
+  // A second reproduction resumes: every run is already there.
+  std::ostringstream again;
+  replan::experiments::reproduce(options, again, log, replan::experiments::ProgressLine::Style::log_lines);
+  CHECK_THAT(again.str(), Catch::Contains("(12 runs: 12 from before, 0 made now"));
+  fs::remove_all(folder);
+}
