@@ -20,6 +20,24 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 
+# OMPL is optional: when found, its geometric planners run in replan as ompl:<Name>.
+option(REPLAN_WITH_OMPL "Build the ompl:<Name> planners when OMPL is found" ON)
+if(REPLAN_WITH_OMPL)
+  find_package(ompl QUIET)
+endif()
+if(OMPL_FOUND)
+  message(STATUS "replan: OMPL ${OMPL_VERSION} found, building the ompl:<Name> planners")
+  add_library(replan_ompl_dependency INTERFACE)
+  # SYSTEM: OMPL's headers warn under our flags, which must stay -Werror clean.
+  target_include_directories(replan_ompl_dependency SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+  # libompl alone: OMPL's config also lists Boost's and ODE's development libraries, which
+  # Debian's libompl-dev does not need (libompl.so names its own dependencies).
+  find_library(REPLAN_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
+  target_link_libraries(replan_ompl_dependency INTERFACE ${REPLAN_OMPL_LIBRARY})
+else()
+  message(STATUS "replan: building without OMPL (not found, or REPLAN_WITH_OMPL=OFF): no ompl:<Name> planners")
+endif()
+
 # Warnings and sanitizers apply to our targets only, never to the libraries we use.
 add_library(replan_options INTERFACE)
 target_compile_options(replan_options INTERFACE -Wall -Wextra -Wpedantic)
@@ -46,6 +64,7 @@ target_compile_options(replan_options INTERFACE -frounding-math)
 add_subdirectory(geometry)
 add_subdirectory(planners)
 add_subdirectory(experiments)
+add_subdirectory(paper)
 
 enable_testing()
 add_subdirectory(tests)

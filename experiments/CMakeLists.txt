@@ -27,3 +27,8 @@ add_executable(replan main.cpp)
 target_link_libraries(replan PRIVATE replan_experiments CLI11::CLI11)
 # `replan report` puts the thesis's published numbers beside ours.
 target_compile_definitions(replan PRIVATE REPLAN_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/data/reference")
+# `replan figures`, `paper` and `reproduce` use the gnuplot scripts, the paper's sources
+# and the bundled experiment files of the source tree.
+target_compile_definitions(replan PRIVATE REPLAN_PLOTS_DIR="${PROJECT_SOURCE_DIR}/experiments/plots"
+                                          REPLAN_PAPER_DIR="${PROJECT_SOURCE_DIR}/paper"
+                                          REPLAN_EXPERIMENTS_DIR="${PROJECT_SOURCE_DIR}/data/experiments")

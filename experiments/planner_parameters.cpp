@@ -14,6 +14,16 @@ double numeric_value(const Scenario& scenario, const std::string& name, const Pa
   const auto fail = [&](const std::string& problem) {
     throw ScenarioError(scenario.source.string(), setting.line, "parameter '" + name + "' " + problem);
   };
+  if (!declaration.choices.empty()) {
+    const auto* text = std::get_if<std::string>(&setting.value);
+    const auto chosen = text ? std::ranges::find(declaration.choices, *text) : declaration.choices.end();
+    if (chosen == declaration.choices.end()) {
+      std::string names;
+      for (const std::string& choice : declaration.choices) names += (names.empty() ? "\"" : ", \"") + choice + '"';
+      fail("must be one of " + names);
+    }
+    return static_cast<double>(chosen - declaration.choices.begin());
+  }
   double value = 0;
   if (const auto* integer = std::get_if<std::int64_t>(&setting.value)) {
     value = static_cast<double>(*integer);

@@ -1,30 +1,41 @@
 #include "planners/planner_catalogue.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "planners/drrt.h"
 #include "planners/epn.h"
 #include "planners/errt.h"
-#include "planners/rrt_connect.h"
 #include "planners/mprrt.h"
 #include "planners/multistage.h"
 #include "planners/ret.h"
 #include "planners/retraction_rrt.h"
 #include "planners/rrt.h"
+#include "planners/rrt_connect.h"
 #include "planners/rrt_epn.h"
+#ifdef REPLAN_WITH_OMPL
+#include "planners/ompl/ompl_planners.h"
+#endif
 
 namespace replan::planners {
 
 const std::vector<PlannerDescription>& planner_catalogue() {
   static const std::vector<PlannerDescription> catalogue{
       rrt_connect_description(), rrt_description(),        retraction_rrt_description(), errt_description(),
-      drrt_adv_description(),     drrt_noadv_description(), mprrt_adv_description(),      mprrt_noadv_description(),
-      ret_description(),          epn_description(),        rrt_epn_description(),        multistage_description(),
+      drrt_adv_description(),    drrt_noadv_description(), mprrt_adv_description(),      mprrt_noadv_description(),
+      ret_description(),         epn_description(),        rrt_epn_description(),        multistage_description(),
   };
   return catalogue;
 }
 
 const PlannerDescription* find_planner(std::string_view name) {
+  if (name.starts_with("ompl:")) {
+#ifdef REPLAN_WITH_OMPL
+    return &ompl_planner(name);
+#else
+    throw std::invalid_argument("planner '" + std::string(name) + "': replan was built without OMPL");
+#endif
+  }
   const auto& catalogue = planner_catalogue();
   const auto found = std::find_if(catalogue.begin(), catalogue.end(),
                                   [name](const PlannerDescription& planner) { return planner.name == name; });

@@ -19,6 +19,9 @@ struct ParameterDeclaration {
   double max = 0;
   bool integer = false;
   std::string meaning;  // one sentence, with the reason for the default
+  // Named values (motion_validation = "certified"): when given, a setting must be one of
+  // these names, and the planner receives its index.
+  std::vector<std::string> choices = {};
 };
 
 struct PlannerDescription {
@@ -29,7 +32,9 @@ struct PlannerDescription {
 };
 
 const std::vector<PlannerDescription>& planner_catalogue();
-// nullptr if no planner has that name.
+// nullptr if no planner has that name. OMPL's planners are named ompl:<Name>; for an
+// ompl: name OMPL does not offer, or any when replan was built without OMPL, throws
+// std::invalid_argument saying so.
 const PlannerDescription* find_planner(std::string_view name);
 
 }  // namespace replan::planners

@@ -11,7 +11,11 @@ packages=(
   libtomlplusplus-dev                # scenario files
   catch2                             # unit tests
   libbenchmark-dev                   # benchmarks
+  libompl-dev ompl-demos             # OMPL's planners to compare with; its benchmark statistics script
   clang-format                       # the layout check
+  gnuplot-nox                        # the figures (svg and pdfcairo terminals)
+  texlive-latex-base texlive-latex-recommended lmodern # the paper: pdflatex, booktabs, caption, microtype
+  poppler-utils                      # pdftotext: the paper's test reads it back
 )
 
 missing=()

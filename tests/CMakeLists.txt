@@ -1,5 +1,9 @@
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+# OMPL's planners are tested when replan is built with them.
+if(NOT OMPL_FOUND)
+  list(FILTER test_sources EXCLUDE REGEX "/planners/ompl/")
+endif()
 add_executable(replan_tests main.cpp ${test_sources} ${support_sources})
 target_include_directories(replan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(replan_tests PRIVATE replan_experiments replan_planners replan_geometry
@@ -8,9 +12,16 @@ target_compile_definitions(replan_tests PRIVATE REPLAN_SOURCE_DIR="${PROJECT_SOU
 if(REPLAN_SANITIZE)
   target_compile_definitions(replan_tests PRIVATE REPLAN_SANITIZED_TESTS)
 endif()
+# OMPL's script that reads benchmark logs into SQLite (Debian's ompl-demos), for the export test.
+find_program(REPLAN_OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
+if(REPLAN_OMPL_BENCHMARK_STATISTICS)
+  target_compile_definitions(replan_tests PRIVATE REPLAN_OMPL_BENCHMARK_STATISTICS="${REPLAN_OMPL_BENCHMARK_STATISTICS}")
+endif()
 
 include(Catch)
-catch_discover_tests(replan_tests)
+# OMPL's own leaks are not ours to fix (support/lsan-ompl.supp says which).
+catch_discover_tests(replan_tests PROPERTIES ENVIRONMENT
+                     "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan-ompl.supp")
 
 if(REPLAN_BENCHMARKS)
   add_subdirectory(benchmarks)
@@ -32,8 +43,38 @@ add_cli_failure(experiment_unknown_planner "unknown-planner.toml:3: no planner n
                 experiment tests/data/experiments/unknown-planner.toml --out ${CMAKE_CURRENT_BINARY_DIR}/refused)
 add_cli_failure(experiment_bad_shard "shard '3/2' needs 1 <= K <= N"
                 experiment tests/data/experiments/tiny.toml --out ${CMAKE_CURRENT_BINARY_DIR}/refused --shard 3/2)
+add_cli_failure(figures_without_runs "tests/data/runs.csv: cannot be read" figures tests/data)
+add_cli_failure(paper_without_report "tables does not exist: run `replan report" paper tests/data)
+add_cli_failure(reproduce_unknown_planner "unknown-planner.toml:3: no planner named 'rrt-magic'"
+                reproduce --experiments tests/data/experiments/unknown-planner.toml
+                --out ${CMAKE_CURRENT_BINARY_DIR}/refused)
 add_test(NAME cli_list_planners COMMAND replan list-planners)
 set_tests_properties(cli_list_planners PROPERTIES PASS_REGULAR_EXPRESSION "rrt-connect")
 add_test(NAME cli_run_prints_a_record COMMAND replan run data/scenarios/static-map1.toml --planner rrt-connect
          --run 1 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_run_prints_a_record PROPERTIES PASS_REGULAR_EXPRESSION "\"success\": true")
+add_cli_failure(verify_bad_line "bad-line.path:3: expected a waypoint"
+                verify --map data/maps/office.rmap --path tests/data/paths/bad-line.path)
+add_cli_failure(verify_nan "nan.path:2: " verify --map data/maps/office.rmap --path tests/data/paths/nan.path)
+add_cli_failure(verify_one_waypoint "one-waypoint.path: a path needs at least two waypoints"
+                verify --map data/maps/office.rmap --path tests/data/paths/one-waypoint.path)
+add_test(NAME cli_verify_collision_fails COMMAND replan verify --map data/maps/office.rmap
+         --path tests/data/paths/through-wall.path WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_verify_collision_fails PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli_verify_free_path COMMAND replan verify --map data/maps/office.rmap --path tests/data/paths/free.path
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_verify_free_path PROPERTIES PASS_REGULAR_EXPRESSION "^free: all 2 segments")
+if(OMPL_FOUND)
+  add_cli_failure(ompl_unknown_planner "no OMPL planner named 'ompl:RRTMagic'"
+                  run data/scenarios/static-map1.toml --planner ompl:RRTMagic)
+  add_cli_failure(ompl_unknown_parameter "ompl_unknown_parameter.toml:4: .*has no parameter 'rnage'"
+                  run tests/data/scenarios/ompl_unknown_parameter.toml --planner ompl:RRTConnect)
+  add_cli_failure(ompl_bad_motion_validation "ompl_bad_motion_validation.toml:4: .*must be one of \"certified\""
+                  run tests/data/scenarios/ompl_bad_motion_validation.toml --planner ompl:RRTConnect)
+  add_test(NAME cli_bench_race COMMAND replan bench data/scenarios/static-map1.toml data/maps/random64-20.map.scen
+           --seeds 2 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_bench_race PROPERTIES PASS_REGULAR_EXPRESSION
+                       "random64-20.map \\| ompl:RRTConnect,motion_validation=ompl-default \\| [0-9]/2")
+else()
+  add_cli_failure(ompl_absent "replan was built without OMPL" run data/scenarios/static-map1.toml --planner ompl:RRTConnect)
+endif()

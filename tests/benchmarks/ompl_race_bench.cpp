@@ -1,0 +1,77 @@
+// The speed race: time to a first solution, the robot held at the start, for our
+// RRT-Connect against OMPL's with (a) our certified motion validator, which compares the
+// planners alone, and (b) OMPL's defaults, what a user would run. Each iteration plans
+// with the next of 50 seeds; counters give the C.C. and N.N. per solution.
+// Run: replan_bench --benchmark_filter=Race  (`replan bench` adds exact re-checks).
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "geometry/map_collision_checker.h"
+#include "geometry/map_reader.h"
+#include "geometry/movingai_map_reader.h"
+#include "planners/planner_catalogue.h"
+
+namespace {
+
+using namespace replan;
+
+struct Problem {
+  geometry::Map map;
+  geometry::Point start, goal;
+};
+
+const Problem& problem(const std::string& name) {
+  static const Problem office = [] {
+    geometry::Map map = geometry::read_map(REPLAN_SOURCE_DIR "/data/maps/office.rmap");
+    return Problem{map, *map.start, *map.goal};
+  }();
+  static const Problem blobs = [] {
+    geometry::Map map = geometry::read_map(REPLAN_SOURCE_DIR "/data/maps/800.rmap");
+    return Problem{map, *map.start, *map.goal};
+  }();
+  static const Problem grid = [] {
+    const auto longest = geometry::read_movingai_scenarios(REPLAN_SOURCE_DIR "/data/maps/random64-20.map.scen").back();
+    return Problem{geometry::read_map(REPLAN_SOURCE_DIR "/data/maps/random64-20.map"), longest.start, longest.goal};
+  }();
+  return name == "office" ? office : name == "800" ? blobs : grid;
+}
+
+void Race(benchmark::State& state, const std::string& map, const std::string& planner_name, double validation) {
+  const Problem& race = problem(map);
+  const planners::PlannerDescription& planner = *planners::find_planner(planner_name);
+  const planners::WorldChanges none;
+  std::uint64_t seed = 0, checks = 0, lookups_total = 0, solved = 0;
+  for (auto _ : state) {
+    const auto known = make_collision_checker(race.map, geometry::HiddenObstacles::included);
+    geometry::LookupCounter lookups;
+    planners::PlannerSetup setup;
+    setup.lookups = &lookups;
+    setup.random = planners::Random::stream({0xbe7c4, seed++ % 50});
+    for (const auto& declaration : planner.parameters) setup.parameters[declaration.name] = declaration.default_value;
+    if (setup.parameters.contains("motion_validation")) setup.parameters["motion_validation"] = validation;
+    const auto planning = planner.make(std::move(setup));
+    const planners::PlanningContext context{race.start, race.goal, known, none, 0};
+    for (int attempt = 0; attempt < 100 && planning->path().size() < 2; ++attempt) {
+      planning->plan(context, planners::Budget::of_work(1e6, known, lookups));
+    }
+    solved += planning->path().size() >= 2;
+    checks += known.collision_checks();
+    lookups_total += lookups.lookups;
+  }
+  state.counters["C.C."] = benchmark::Counter(static_cast<double>(checks), benchmark::Counter::kAvgIterations);
+  state.counters["N.N."] = benchmark::Counter(static_cast<double>(lookups_total), benchmark::Counter::kAvgIterations);
+  state.counters["solved"] = benchmark::Counter(static_cast<double>(solved), benchmark::Counter::kAvgIterations);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(Race, office_ours, "office", "rrt-connect", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Race, office_ompl_certified, "office", "ompl:RRTConnect", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Race, office_ompl_default, "office", "ompl:RRTConnect", 1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Race, map2_ours, "800", "rrt-connect", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Race, map2_ompl_certified, "800", "ompl:RRTConnect", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Race, map2_ompl_default, "800", "ompl:RRTConnect", 1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Race, random64_ours, "random64", "rrt-connect", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Race, random64_ompl_certified, "random64", "ompl:RRTConnect", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Race, random64_ompl_default, "random64", "ompl:RRTConnect", 1)->Unit(benchmark::kMillisecond);
