@@ -4,8 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "planners/rrt_connect.h"
 #include "planners/planner_catalogue.h"
+#include "planners/rrt_connect.h"
 
 using replan::experiments::ClockMode;
 using replan::experiments::Environment;
