@@ -78,7 +78,8 @@ void write_summary_markdown(const Summary& summary, const ThesisReference* thesi
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   const BootstrapSettings bootstrap;
   out << "# Results of " << runs_file.string() << "\n\n"
-      << "Per scenario and planner: the runs finished and those that threw (errors); S.R., the share of runs "
+      << "Per scenario and planner: the runs finished and those that failed (errors: threw, crashed or timed out); "
+         "S.R., the share of runs "
          "that reached the goal before the cutoff; C.C. and N.N., the mean collision checks and nearest-neighbour "
          "look-ups over all runs; time to goal in simulated seconds over the successful runs: mean ± sample "
          "standard deviation, median and a "

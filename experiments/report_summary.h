@@ -18,7 +18,7 @@ struct PlannerSummary {
   std::string scenario;
   std::string planner;
   std::size_t runs = 0;    // rows with status ok
-  std::size_t errors = 0;  // rows whose run threw
+  std::size_t errors = 0;  // rows whose run threw, crashed or timed out
   std::size_t successes = 0;
   std::size_t successes_without_contact = 0;
   std::optional<double> collision_checks_mean;  // over every run, as the thesis's C.C.
