@@ -143,6 +143,7 @@ void EpnNavigator::update(const PlanningContext& context, const Path& followed) 
     if (!path.feasible() || path.clearance() > followed_clearance_) idle_generations_ = 0;
   }
   offered_.clear();
+  resting_on_ = resting() ? followed_ : std::nullopt;
   followed_.reset();
 }
 
@@ -155,7 +156,7 @@ void EpnNavigator::evolve(const PlanningContext& context, const Budget& budget, 
     population_.add(std::move(individual));
   }
   while (!budget.exhausted()) {
-    if (idle_generations_ >= settings_.patience && population_.has_feasible()) return;
+    if (resting()) return;
     const EpnPath& best_before = population_.individuals()[population_.best()].path;
     const bool was_feasible = best_before.feasible();
     const double cost_before = best_before.cost();
@@ -169,11 +170,14 @@ void EpnNavigator::evolve(const PlanningContext& context, const Budget& budget, 
   }
 }
 
+bool EpnNavigator::resting() const { return idle_generations_ >= settings_.patience && population_.has_feasible(); }
+
 Path EpnNavigator::offer(geometry::Point robot) {
   offered_.clear();
   followed_.reset();
   if (population_.size() == 0) return Path({robot});
-  const std::size_t best = population_.best();
+  const bool keep_resting = resting_on_ && resting() && population_.individuals()[*resting_on_].path.feasible();
+  const std::size_t best = keep_resting ? *resting_on_ : population_.best();
   const EpnPath& path = population_.individuals()[best].path;
   if (!path.feasible()) return Path({robot});
   offered_ = path.points();

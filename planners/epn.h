@@ -63,20 +63,29 @@ class EpnNavigator {
   void evolve(const PlanningContext& context, const Budget& budget, Random& random);
 
   bool has_feasible() const { return population_.has_feasible(); }
-  // The best individual if it is feasible, else the robot's position alone; remembered,
-  // so that the next update knows which waypoints the robot drove through.
+  // The best individual if it is feasible (while the population rests, the one followed
+  // so far if it still is), else the robot's position alone; remembered, so that the next
+  // update knows which waypoints the robot drove through.
   Path offer(geometry::Point robot);
 
   const EpnPopulation& population() const { return population_; }
 
  private:
+  // Feasible and without a gain for `patience` generations: no more evolution until the
+  // world comes nearer to the path followed.
+  bool resting() const;
+
   EpnSettings settings_;
   EpnPopulation population_;
   EpnSegmentMemo memo_;  // for the world of the current tick
   bool seeded_ = false;
   std::vector<geometry::Point> offered_;
   std::optional<std::size_t> followed_;  // the individual offered
-  double followed_clearance_ = 0;        // its clearance penalty then
+  // The one offered last while the population rests: it is followed on, rather than
+  // whichever is best after the robot's step, or two near-equal paths that each look
+  // better from the other's direction keep the robot going back and forth for ever.
+  std::optional<std::size_t> resting_on_;
+  double followed_clearance_ = 0;  // its clearance penalty then
   std::size_t idle_generations_ = 0;
 };
 

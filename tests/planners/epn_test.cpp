@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "experiments/scenario_reader.h"
 #include "experiments/simulation.h"
 #include "geometry/map_collision_checker.h"
 #include "geometry/map_reader.h"
@@ -101,4 +102,20 @@ TEST_CASE("EP/N reaches the goal among the thesis's moving obstacles in most run
   for (int run = 0; run < 10; ++run)
     successes += replan::experiments::simulate_run(scenario, epn_description(), run).success;
   CHECK(successes >= 8);
+}
+
+// Run 4 of the partially known map 2 used to end at the cutoff with the robot 7.5 units
+// from where it started, driven back and forth for 300 s: a settled population has two
+// feasible paths of about one cost, and after each step the other looked the better one.
+// A robot that keeps to the path it follows while the population rests reaches the goal
+// (map 2's start and goal are about 1200 units apart, at most 2 min of driving).
+TEST_CASE("a resting population keeps the robot on the path it follows", "[epn]") {
+  const auto scenarios = replan::experiments::read_scenarios(std::filesystem::path(REPLAN_SOURCE_DIR) /
+                                                             "data/scenarios/partially-known-map2.toml");
+  REQUIRE(scenarios.size() == 1);
+  auto scenario = scenarios.front();
+  scenario.cutoff_seconds = 120;
+  const auto record = replan::experiments::simulate_run(scenario, epn_description(), 4);
+  CHECK(record.success);
+  CHECK(record.path_length < 4000);
 }
