@@ -7,11 +7,13 @@
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
 #include "experiments/experiment_csv.h"
@@ -20,6 +22,18 @@ namespace replan::experiments {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The runs of an experiment killed a moment ago die with it, but each holds the lock
+// until the kernel has closed its descriptors: a rerun waits that long before it calls
+// the file taken.
+bool lock_within(int descriptor, std::chrono::milliseconds patience) {
+  const auto deadline = std::chrono::steady_clock::now() + patience;
+  while (::flock(descriptor, LOCK_EX | LOCK_NB) != 0) {
+    if (errno != EWOULDBLOCK || std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
 
 // run_record_columns() begins with the key and the seed.
 constexpr std::size_t scenario_column = 0;
@@ -150,7 +164,7 @@ RunsFileWriter::RunsFileWriter(const fs::path& file, Existing existing) : file_(
   descriptor_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (descriptor_ < 0) throw std::runtime_error(system_problem(file.string() + ": cannot be opened"));
   try {
-    if (::flock(descriptor_, LOCK_EX | LOCK_NB) != 0) {
+    if (!lock_within(descriptor_, std::chrono::seconds(1))) {
       throw std::runtime_error(file.string() + ": in use by another replan experiment");
     }
     std::string text;
