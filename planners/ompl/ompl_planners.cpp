@@ -15,8 +15,6 @@
 #include <ompl/geometric/planners/prm/LazyPRMstar.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/prm/PRMstar.h>
-#include <ompl/geometric/planners/prm/SPARS.h>
-#include <ompl/geometric/planners/prm/SPARStwo.h>
 #include <ompl/geometric/planners/rlrt/BiRLRT.h>
 #include <ompl/geometric/planners/rlrt/RLRT.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
@@ -100,7 +98,9 @@ constexpr OmplPlannerType counted_roadmap(const char* name) {
 // those that cannot resume a search in a later solve() call, as a search spread over
 // ticks needs (FMT, BFMT and LBTRRT refuse the start they were given the first time), and
 // LazyLBTRRT, which fails an assertion of Debian's OMPL 1.5.2 in its lazy graph search,
-// and SST, which reaches a goal only within a tolerance (replan's goal is a point).
+// and SST, which reaches a goal only within a tolerance (replan's goal is a point), and
+// SPARS and SPARStwo, which look for the solution on a thread of their own, so that when
+// they answer, and so a seeded run, varies from one program run to the next.
 const std::vector<OmplPlannerType>& planner_types() {
   static const std::vector<OmplPlannerType> types{
       counted<og::RRT>("RRT"),
@@ -119,8 +119,6 @@ const std::vector<OmplPlannerType>& planner_types() {
       counted_roadmap<og::PRMstar>("PRMstar"),
       uncounted<og::LazyPRM>("LazyPRM"),
       counted_roadmap<og::LazyPRMstar>("LazyPRMstar"),
-      uncounted<og::SPARS>("SPARS"),
-      counted<og::SPARStwo>("SPARStwo"),
       uncounted<og::EST>("EST"),
       uncounted<og::BiEST>("BiEST"),
       uncounted<og::ProjEST>("ProjEST"),

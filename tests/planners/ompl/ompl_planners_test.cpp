@@ -63,12 +63,7 @@ TEST_CASE("OMPL's parameters are declared by name, with motion_validation beside
 
 TEST_CASE("every OMPL planner offered finds certified paths around three blocks", "[ompl]") {
   for (const std::string& name : replan::planners::ompl_planner_names()) {
-    // SPARStwo grows its sparse roadmap for about 170,000 work units before it answers,
-    // and looks for the solution on a thread of its own, so when it answers varies: it is
-    // given about four times that.
-    const int ticks = name == "ompl:SPARStwo" ? 400 : 20;
-    const auto result =
-        replan::testing::plan_on_static_map(*find_planner(name), "tests/data/maps/small.rmap", 1, ticks);
+    const auto result = replan::testing::plan_on_static_map(*find_planner(name), "tests/data/maps/small.rmap", 1, 20);
     INFO(name);
     CHECK(result.uncertified == 0);
     CHECK(result.certified == 1);
