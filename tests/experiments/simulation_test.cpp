@@ -6,6 +6,7 @@
 
 #include "planners/planner_catalogue.h"
 #include "planners/rrt_connect.h"
+#include "support/test_files.h"
 
 using replan::experiments::ClockMode;
 using replan::experiments::Environment;
@@ -22,17 +23,15 @@ using replan::planners::PlannerDescription;
 using replan::planners::PlannerSetup;
 using replan::planners::PlanningContext;
 
-namespace {
+using replan::test_support::source;
 
-std::filesystem::path source_path(const std::string& relative) {
-  return std::filesystem::path(REPLAN_SOURCE_DIR) / relative;
-}
+namespace {
 
 Scenario scenario_on(const std::string& map, Environment environment) {
   Scenario scenario;
   scenario.name = std::filesystem::path(map).stem().string();
-  scenario.source = source_path("tests/data/worlds/in-code.toml");
-  scenario.map = source_path(map);
+  scenario.source = source("tests/data/worlds/in-code.toml");
+  scenario.map = source(map);
   scenario.environment = environment;
   return scenario;
 }
@@ -40,7 +39,7 @@ Scenario scenario_on(const std::string& map, Environment environment) {
 Scenario dynamic_map1() {
   Scenario scenario = scenario_on("data/maps/office.rmap", Environment::dynamic);
   scenario.moving.count = 30;
-  scenario.moving.positions = source_path("data/maps/office-dynamic.moving.txt");
+  scenario.moving.positions = source("data/maps/office-dynamic.moving.txt");
   scenario.cutoff_seconds = 20;
   return scenario;
 }

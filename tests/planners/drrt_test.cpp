@@ -10,6 +10,7 @@
 #include "support/dynamic_office.h"
 #include "support/exact_oracle.h"
 #include "support/planner_harness.h"
+#include "support/test_files.h"
 
 using replan::geometry::Box;
 using replan::geometry::Map;
@@ -25,11 +26,9 @@ using replan::planners::PlanningContext;
 using replan::planners::Random;
 using replan::planners::WorldChanges;
 
-namespace {
+using replan::test_support::source;
 
-std::filesystem::path source_path(const std::string& relative) {
-  return std::filesystem::path(REPLAN_SOURCE_DIR) / relative;
-}
+namespace {
 
 bool reaches(const Path& path, Point start, Point goal) {
   return path.size() >= 2 && path.front() == start && path.back() == goal;
@@ -56,7 +55,7 @@ struct Repair {
 // The robot, held at the start of map 1, plans a path; then an 8 x 8 obstacle appears
 // half-way along it, and the planner works until it offers a path round it.
 Repair repair_after_obstacle(const PlannerDescription& planner, int seed) {
-  Map map = replan::geometry::read_map(source_path("data/maps/office.rmap"));
+  Map map = replan::geometry::read_map(source("data/maps/office.rmap"));
   auto known = replan::geometry::make_collision_checker(map, replan::geometry::HiddenObstacles::included);
   replan::geometry::LookupCounter lookups;
   PlannerSetup setup;

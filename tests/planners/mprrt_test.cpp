@@ -15,6 +15,7 @@
 #include "planners/forest.h"
 #include "support/dynamic_office.h"
 #include "support/planner_harness.h"
+#include "support/test_files.h"
 
 using replan::geometry::Box;
 using replan::geometry::CollisionChecker;
@@ -38,13 +39,11 @@ using replan::planners::Random;
 using replan::planners::RrtTree;
 using replan::planners::WorldChanges;
 
+using replan::test_support::source;
+
 namespace {
 
-std::filesystem::path source_path(const std::string& relative) {
-  return std::filesystem::path(REPLAN_SOURCE_DIR) / relative;
-}
-
-replan::geometry::Map office() { return replan::geometry::read_map(source_path("data/maps/office.rmap")); }
+replan::geometry::Map office() { return replan::geometry::read_map(source("data/maps/office.rmap")); }
 
 std::unique_ptr<MpRrt> make_mprrt(const PlannerDescription& description, LookupCounter& lookups, std::uint64_t seed,
                                   const ParameterValues& overrides = {}) {

@@ -9,6 +9,7 @@
 #include "planners/post_process.h"
 #include "support/dynamic_office.h"
 #include "support/planner_harness.h"
+#include "support/test_files.h"
 
 using replan::geometry::Box;
 using replan::geometry::CollisionChecker;
@@ -24,11 +25,9 @@ using replan::planners::PlanningContext;
 using replan::planners::Random;
 using replan::planners::WorldChanges;
 
-namespace {
+using replan::test_support::source;
 
-std::filesystem::path source_path(const std::string& relative) {
-  return std::filesystem::path(REPLAN_SOURCE_DIR) / relative;
-}
+namespace {
 
 std::unique_ptr<Planner> make_multistage(LookupCounter& lookups, const ParameterValues& overrides = {}) {
   PlannerSetup setup;
@@ -139,7 +138,7 @@ TEST_CASE("multistage lets the robot drive the free beginning of a path it repai
 }
 
 TEST_CASE("multistage does no busy work on a free, post-processed path", "[multistage]") {
-  const auto map = replan::geometry::read_map(source_path("data/maps/office.rmap"));
+  const auto map = replan::geometry::read_map(source("data/maps/office.rmap"));
   CollisionChecker known = replan::geometry::make_collision_checker(map, replan::geometry::HiddenObstacles::included);
   LookupCounter lookups;
   const auto planner = make_multistage(lookups);
