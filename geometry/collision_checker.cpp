@@ -24,6 +24,15 @@ double exit_parameter(const Segment& s, const Box& box) {
 
 }  // namespace
 
+double CollisionChecker::default_cell_size(const Box& map_bounds) {
+  constexpr double cells_along_longer_side = 50;
+  const double longer_side = std::max(map_bounds.width(), map_bounds.height());
+  return longer_side > 0 && std::isfinite(longer_side) ? longer_side / cells_along_longer_side : 1.0;
+}
+
+CollisionChecker::CollisionChecker(const Box& map_bounds, double robot_half_size)
+    : CollisionChecker(map_bounds, robot_half_size, default_cell_size(map_bounds)) {}
+
 CollisionChecker::CollisionChecker(const Box& map_bounds, double robot_half_size, double cell_size)
     : map_bounds_(map_bounds),
       robot_half_size_(robot_half_size),

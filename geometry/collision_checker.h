@@ -25,10 +25,13 @@ enum class ObstacleScope {
 
 class CollisionChecker {
  public:
-  // Grid cells of about a robot's size suit the thesis's maps; see the index benchmark.
-  static constexpr double default_cell_size = 16;
+  // About 50 grid cells along the map's longer side: 16 units, a robot's size, on the
+  // thesis's maps, and under two cells of a 64 x 64 MovingAI grid, where a box is a
+  // cell or a few (see the index benchmark and `replan bench`).
+  static double default_cell_size(const Box& map_bounds);
 
-  CollisionChecker(const Box& map_bounds, double robot_half_size, double cell_size = default_cell_size);
+  CollisionChecker(const Box& map_bounds, double robot_half_size);
+  CollisionChecker(const Box& map_bounds, double robot_half_size, double cell_size);
 
   // Obstacles are given by their own footprint; the checker inflates them.
   void add_static(const Obstacle& obstacle);

@@ -11,7 +11,7 @@ enum class HiddenObstacles {
   excluded,  // what a robot knows before sensing anything
 };
 
-CollisionChecker make_collision_checker(const Map& map, HiddenObstacles hidden,
-                                        double cell_size = CollisionChecker::default_cell_size);
+CollisionChecker make_collision_checker(const Map& map, HiddenObstacles hidden);
+CollisionChecker make_collision_checker(const Map& map, HiddenObstacles hidden, double cell_size);
 
 }  // namespace replan::geometry

@@ -54,16 +54,23 @@ bool StaticObstacleIndex::is_free(const Segment& s) const {
 }
 
 std::optional<Contact> StaticObstacleIndex::first_contact(const Segment& s) const {
+  const Box extent = bounding_box(s);
   std::optional<Contact> first;
-  visit_candidates(s, [&](const IndexedBox& candidate) {
-    // Ordering only: a box whose rounded entry is clearly after the best one so far cannot
-    // be first, whatever its exact answer; the exact test still certifies every hit kept.
-    const double t = entry_parameter(s, candidate.box);
-    if (first && t > first->parameter + entry_order_tolerance) return false;
-    if (!exact::segment_meets_box(s, candidate.box)) return false;
-    keep_first(first, {candidate.id, t, point_at(s, t)});
-    return false;
-  });
+  walk_candidates(
+      s,
+      [&](const IndexedBox& candidate) {
+        if (!overlaps(extent, candidate.box)) return false;
+        // Ordering only: a box whose rounded entry is clearly after the best one so far cannot
+        // be first, whatever its exact answer; the exact test still certifies every hit kept.
+        const double t = entry_parameter(s, candidate.box);
+        if (first && t > first->parameter + entry_order_tolerance) return false;
+        if (!exact::segment_meets_box(s, candidate.box)) return false;
+        keep_first(first, {candidate.id, t, point_at(s, t)});
+        return false;
+      },
+      [&](double unvisited_entry_bound) {
+        return first && first->parameter + entry_order_tolerance < unvisited_entry_bound;
+      });
   return first;
 }
 

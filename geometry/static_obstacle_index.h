@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -42,7 +43,16 @@ class StaticObstacleIndex {
   // Calls `visit(const IndexedBox&)` for every box filed in a cell the segment may cross,
   // a box possibly more than once, until `visit` returns true. Returns whether it stopped.
   template <class Visitor>
-  bool visit_candidates(const Segment& s, Visitor&& visit) const;
+  bool visit_candidates(const Segment& s, Visitor&& visit) const {
+    return walk_candidates(s, visit, [](double) { return false; });
+  }
+
+  // As visit_candidates, and after each cell calls `cell_done(bound)`, where `bound` is a
+  // lower bound on the entry parameter of every box the segment meets that has not been
+  // visited yet (with a margin of half a cell, far above rounding); `cell_done` returning
+  // true stops the walk too. It lets a search for the nearest box stop early.
+  template <class Visitor, class CellDone>
+  bool walk_candidates(const Segment& s, Visitor&& visit, CellDone&& cell_done) const;
 
  private:
   int column_of(double x) const { return cell_of(x, domain_.min.x, columns_); }
@@ -66,8 +76,13 @@ class StaticObstacleIndex {
   std::vector<std::vector<IndexedBox>> cells_;  // copies, so a scan reads one array
 };
 
-template <class Visitor>
-bool StaticObstacleIndex::visit_candidates(const Segment& s, Visitor&& visit) const {
+// A box the segment meets is filed in the cell of its entry point, and that cell is
+// visited (the row and column mappings are monotone), so a box not yet visited enters
+// beyond the cells walked so far. Cells are walked row by row from the source's side, and
+// within a row column by column from the source's side: past the boundary at the middle
+// of the current row (or column), whatever the rounding of the mapping.
+template <class Visitor, class CellDone>
+bool StaticObstacleIndex::walk_candidates(const Segment& s, Visitor&& visit, CellDone&& cell_done) const {
   const Box extent = bounding_box(s);
   const int first_row = row_of(extent.min.y);
   const int last_row = row_of(extent.max.y);
@@ -75,9 +90,12 @@ bool StaticObstacleIndex::visit_candidates(const Segment& s, Visitor&& visit) co
   const int last_column = column_of(extent.max.x);
   const double dx = s.target.x - s.source.x;
   const double dy = s.target.y - s.source.y;
-  // Rows and columns are walked from the source's side, so first_contact meets near boxes first.
   const int row_step = dy < 0 ? -1 : 1;
   const int column_step = dx < 0 ? -1 : 1;
+  constexpr double no_bound = std::numeric_limits<double>::infinity();
+  const auto beyond_middle = [this](int cell, double origin, double from, double delta) {
+    return (origin + (cell + 0.5) * cell_size_ - from) / delta;
+  };
   for (int row = row_step > 0 ? first_row : last_row; row >= first_row && row <= last_row; row += row_step) {
     int row_first_column = first_column;
     int row_last_column = last_column;
@@ -93,11 +111,17 @@ bool StaticObstacleIndex::visit_candidates(const Segment& s, Visitor&& visit) co
         row_last_column = std::min(last_column, column_of(std::max(x_at_low, x_at_high)) + 1);
       }
     }
+    const bool last_row_walked = row == (row_step > 0 ? last_row : first_row);
+    const double later_rows_bound = last_row_walked ? no_bound : beyond_middle(row, domain_.min.y, s.source.y, dy);
+    const int final_column = column_step > 0 ? row_last_column : row_first_column;
     for (int column = column_step > 0 ? row_first_column : row_last_column;
          column >= row_first_column && column <= row_last_column; column += column_step) {
       for (const IndexedBox& candidate : cell(column, row)) {
         if (visit(candidate)) return true;
       }
+      const double later_columns_bound =
+          column == final_column ? no_bound : beyond_middle(column, domain_.min.x, s.source.x, dx);
+      if (cell_done(std::min(later_rows_bound, later_columns_bound))) return true;
     }
   }
   return false;

@@ -1,5 +1,6 @@
 // The collision checker against hand-worked cases and against the exact rational oracle.
 #include <catch2/catch.hpp>
+#include <optional>
 #include <random>
 
 #include "geometry/collision_checker.h"
@@ -55,8 +56,11 @@ std::vector<Box> inflated_boxes(const CollisionChecker& checker) {
 }
 
 // Compares the checker with the oracle on `count` cases; returns the number of disagreements.
-std::size_t disagreements_with_oracle(const Map& map, std::size_t count, std::uint64_t seed) {
-  const CollisionChecker checker = make_collision_checker(map, replan::geometry::HiddenObstacles::included);
+std::size_t disagreements_with_oracle(const Map& map, std::size_t count, std::uint64_t seed,
+                                      std::optional<double> cell_size = std::nullopt) {
+  const CollisionChecker checker =
+      make_collision_checker(map, replan::geometry::HiddenObstacles::included,
+                             cell_size.value_or(CollisionChecker::default_cell_size(map.bounds)));
   const replan::testing::ExactWorld oracle(map, true);
   replan::testing::SegmentCases cases({{-10, -10}, {810, 610}}, inflated_boxes(checker), seed);
   std::size_t wrong = 0;
@@ -171,6 +175,16 @@ TEST_CASE("agrees with the exact oracle on random maps, degenerate cases include
   }
   SECTION("coordinates on a 1/1024 grid, half-size 0.25: inflation still exact") {
     CHECK(disagreements_with_oracle(random_map(13, 400, 0.25, 1.0 / 1024), 30000, 3) == 0);
+  }
+}
+
+// first_contact stops walking the grid once no unvisited box can enter sooner; with cells
+// far smaller and far larger than the boxes the answers must stay the oracle's.
+TEST_CASE("first contact agrees with the exact oracle whatever the grid's cell size", "[collision][oracle]") {
+  for (const double cell_size : {2.0, 7.5, 60.0, 400.0}) {
+    INFO("cell size " << cell_size);
+    CHECK(disagreements_with_oracle(random_map(14, 800, 2, 1), replan::testing::scaled_cases(20000), 8, cell_size) ==
+          0);
   }
 }
 
