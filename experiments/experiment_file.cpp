@@ -91,7 +91,12 @@ class ExperimentFileReader {
   void read_planners(const toml::array& names) {
     for (const toml::node& node : names) {
       const std::string name = string_value(node, "planners");
-      const planners::PlannerDescription* planner = planners::find_planner(name);
+      const planners::PlannerDescription* planner = nullptr;
+      try {
+        planner = planners::find_planner(name);
+      } catch (const std::invalid_argument& unavailable) {  // an ompl: name OMPL does not offer here
+        fail(line_of(node), unavailable.what());
+      }
       if (!planner) fail(line_of(node), "no planner named '" + name + "' (replan list-planners lists them)");
       if (std::ranges::find(experiment_.planners, planner) != experiment_.planners.end()) {
         fail(line_of(node), "planners names '" + name + "' twice");

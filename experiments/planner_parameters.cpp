@@ -63,8 +63,12 @@ planners::ParameterValues resolve_planner_parameters(const Scenario& scenario,
 
 void check_planner_names(const Scenario& scenario) {
   for (const auto& [name, settings] : scenario.planner_parameters) {
-    if (planners::find_planner(name)) continue;
     const std::size_t line = settings.empty() ? 0 : settings.begin()->second.line;
+    try {
+      if (planners::find_planner(name)) continue;
+    } catch (const std::invalid_argument& unavailable) {  // an ompl: name OMPL does not offer here
+      throw ScenarioError(scenario.source.string(), line, "[planners." + name + "]: " + unavailable.what());
+    }
     std::string known;
     for (const auto& planner : planners::planner_catalogue()) known += " " + planner.name;
     throw ScenarioError(scenario.source.string(), line,

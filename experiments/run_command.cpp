@@ -67,7 +67,7 @@ void run_run(const RunCommandOptions& options, std::ostream& out) {
 }
 
 void list_planners(std::ostream& out) {
-  for (const auto& planner : planners::planner_catalogue()) out << planner.name << '\n';
+  for (const std::string& name : planners::planner_names()) out << name << '\n';
 }
 
 }  // namespace replan::experiments

@@ -42,4 +42,13 @@ const PlannerDescription* find_planner(std::string_view name) {
   return found == catalogue.end() ? nullptr : &*found;
 }
 
+std::vector<std::string> planner_names() {
+  std::vector<std::string> names;
+  for (const PlannerDescription& planner : planner_catalogue()) names.push_back(planner.name);
+#ifdef REPLAN_WITH_OMPL
+  for (std::string& name : ompl_planner_names()) names.push_back(std::move(name));
+#endif
+  return names;
+}
+
 }  // namespace replan::planners

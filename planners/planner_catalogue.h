@@ -37,4 +37,7 @@ const std::vector<PlannerDescription>& planner_catalogue();
 // std::invalid_argument saying so.
 const PlannerDescription* find_planner(std::string_view name);
 
+// Every name find_planner() accepts: the catalogue's, then OMPL's when replan has it.
+std::vector<std::string> planner_names();
+
 }  // namespace replan::planners
