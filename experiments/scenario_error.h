@@ -1,28 +1,14 @@
-// The one exception the scenario readers throw, so a caller reports any bad scenario file
-// (or a file it names) the same way: what() reads "FILE:LINE: problem" like a compiler's
-// diagnostic.
+// What the scenario and experiment readers throw, for the file they read or a file it
+// names (geometry/file_error.h gives its form).
 #pragma once
 
-#include <cstddef>
-#include <stdexcept>
-#include <string>
+#include "geometry/file_error.h"
 
 namespace replan::experiments {
 
-class ScenarioError : public std::runtime_error {
+class ScenarioError : public FileError {
  public:
-  // line is 1-based; 0 when the problem belongs to no single line (the file can't be
-  // opened), and what() then reads "FILE: problem".
-  ScenarioError(std::string file, std::size_t line, std::string problem);
-
-  const std::string& file() const { return file_; }
-  std::size_t line() const { return line_; }
-  const std::string& problem() const { return problem_; }
-
- private:
-  std::string file_;
-  std::size_t line_;
-  std::string problem_;
+  using FileError::FileError;
 };
 
 }  // namespace replan::experiments

@@ -1,27 +1,13 @@
-// The one exception every map reader throws, so a caller can report any bad map file
-// the same way: what() reads "FILE:LINE: problem" like a compiler's diagnostic.
+// What every map reader throws (geometry/file_error.h gives its form).
 #pragma once
 
-#include <cstddef>
-#include <stdexcept>
-#include <string>
+#include "geometry/file_error.h"
 
 namespace replan::geometry {
 
-class MapError : public std::runtime_error {
+class MapError : public FileError {
  public:
-  // line is 1-based; 0 when the problem belongs to no single line (the file can't be
-  // opened, binary data), and what() then reads "FILE: problem".
-  MapError(std::string file, std::size_t line, std::string problem);
-
-  const std::string& file() const { return file_; }
-  std::size_t line() const { return line_; }
-  const std::string& problem() const { return problem_; }
-
- private:
-  std::string file_;
-  std::size_t line_;
-  std::string problem_;
+  using FileError::FileError;
 };
 
 }  // namespace replan::geometry

@@ -10,6 +10,7 @@
 #include "experiments/experiment_manifest.h"
 #include "experiments/experiment_runs_file.h"
 #include "experiments/experiment_shard.h"
+#include "support/run_rows.h"
 
 namespace fs = std::filesystem;
 using replan::experiments::ExperimentOptions;
@@ -17,7 +18,6 @@ using replan::experiments::merge_folders;
 using replan::experiments::parse_shard;
 using replan::experiments::ProgressLine;
 using replan::experiments::read_runs_file;
-using replan::experiments::RunRow;
 
 namespace {
 
@@ -44,17 +44,6 @@ replan::experiments::ExperimentOutcome run_tiny(const fs::path& out, std::option
   return run_experiment(options, log, ProgressLine::Style::log_lines);
 }
 
-// The rows without the CPU seconds, which no two runs share.
-std::vector<std::vector<std::string>> rows_of(const fs::path& folder) {
-  const std::size_t cpu_seconds = replan::experiments::runs_file_column("planning_cpu_seconds");
-  std::vector<std::vector<std::string>> rows;
-  for (auto& row : read_runs_file(folder / "runs.csv")) {
-    row.values[cpu_seconds].clear();
-    rows.push_back(std::move(row.values));
-  }
-  return rows;
-}
-
 }  // namespace
 
 TEST_CASE("shards merged equal the unsharded run, row for row and in order", "[runner]") {
@@ -68,9 +57,9 @@ TEST_CASE("shards merged equal the unsharded run, row for row and in order", "[r
   const auto outcome = merge_folders(merged, {second, first});
   CHECK(outcome.rows == 12);
   CHECK(outcome.duplicates == 0);
-  auto expected = rows_of(whole);
+  auto expected = replan::test_support::rows_without_cpu_seconds(whole);
   std::ranges::sort(expected);
-  CHECK(rows_of(merged) == expected);  // merged rows come sorted
+  CHECK(replan::test_support::rows_without_cpu_seconds(merged) == expected);  // merged rows come sorted
 
   const auto manifest = replan::experiments::read_manifest(merged);
   REQUIRE(manifest);
@@ -83,7 +72,7 @@ TEST_CASE("shards merged equal the unsharded run, row for row and in order", "[r
   SECTION("a run in two folders with the same results is kept once") {
     const fs::path again = fresh_folder("merged-again");
     CHECK(merge_folders(again, {whole, first}).duplicates == 6);
-    CHECK(rows_of(again) == expected);
+    CHECK(replan::test_support::rows_without_cpu_seconds(again) == expected);
   }
   SECTION("a run in two folders with different results is refused") {
     auto rows = read_runs_file(first / "runs.csv");

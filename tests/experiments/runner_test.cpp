@@ -14,6 +14,7 @@
 #include "experiments/experiment_csv.h"
 #include "experiments/experiment_manifest.h"
 #include "experiments/experiment_runs_file.h"
+#include "support/run_rows.h"
 #include "support/test_files.h"
 
 namespace fs = std::filesystem;
@@ -54,14 +55,9 @@ ExperimentOutcome run(const std::string& name, const fs::path& out, std::size_t 
   return run_experiment(options, log, ProgressLine::Style::log_lines);
 }
 
-// The rows sorted, without the one column no two runs share: CPU seconds.
+// The rows sorted: jobs finish in any order.
 std::vector<std::vector<std::string>> rows_of(const fs::path& folder) {
-  const std::size_t cpu_seconds = replan::experiments::runs_file_column("planning_cpu_seconds");
-  std::vector<std::vector<std::string>> rows;
-  for (auto& row : read_runs_file(folder / "runs.csv")) {
-    row.values[cpu_seconds].clear();
-    rows.push_back(std::move(row.values));
-  }
+  auto rows = replan::test_support::rows_without_cpu_seconds(folder);
   std::ranges::sort(rows);
   return rows;
 }

@@ -1,8 +1,8 @@
-#include "experiments/scenario_error.h"
+#include "geometry/file_error.h"
 
 #include <utility>
 
-namespace replan::experiments {
+namespace replan {
 
 namespace {
 
@@ -13,10 +13,10 @@ std::string diagnostic(const std::string& file, std::size_t line, const std::str
 
 }  // namespace
 
-ScenarioError::ScenarioError(std::string file, std::size_t line, std::string problem)
+FileError::FileError(std::string file, std::size_t line, std::string problem)
     : std::runtime_error(diagnostic(file, line, problem)),
       file_(std::move(file)),
       line_(line),
       problem_(std::move(problem)) {}
 
-}  // namespace replan::experiments
+}  // namespace replan
