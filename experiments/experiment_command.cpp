@@ -57,6 +57,8 @@ ExperimentOutcome run_experiment(const ExperimentOptions& options, std::ostream&
   if (shard.count > 1) invocation.shard = shard.text();
   invocation.runs_planned = outcome.planned;
   invocation.runs_skipped = outcome.skipped;
+  invocation.run_timeout_seconds = options.guards.timeout_seconds;
+  invocation.run_memory_mib = options.guards.memory_mib;
   manifest.invocations.push_back(invocation);
   write_manifest(manifest, options.out);
 

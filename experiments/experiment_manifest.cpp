@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "experiments/number_text.h"
 #include "experiments/planner_parameters.h"
 #include "experiments/program_version.h"
 #include "experiments/scenario_keys.h"
@@ -121,6 +122,14 @@ class ManifestParser {
     return static_cast<std::size_t>(node->as_integer()->get());
   }
 
+  double seconds(const toml::table& table, std::string_view key) const {
+    const toml::node* node = table.get(key);
+    if (!node) return 0;
+    const std::optional<double> value = node->value<double>();
+    if (!value || !(*value >= 0)) fail(std::string(key) + " is not a number of seconds");
+    return *value;
+  }
+
   ManifestInvocation invocation(const toml::table& table) const {
     ManifestInvocation invocation;
     invocation.command = text(table, "command");
@@ -142,6 +151,8 @@ class ManifestParser {
     invocation.runs_skipped = count(table, "runs_skipped");
     invocation.runs_done = count(table, "runs_done");
     invocation.failures = count(table, "failures");
+    invocation.run_timeout_seconds = seconds(table, "run_timeout_seconds");
+    invocation.run_memory_mib = count(table, "run_memory_mib");
     return invocation;
   }
 
@@ -203,6 +214,8 @@ void write_invocation(const ManifestInvocation& invocation, std::ostream& out) {
   if (invocation.command != "merge") {
     count("runs_planned", invocation.runs_planned);
     count("runs_skipped", invocation.runs_skipped);
+    out << "run_timeout_seconds = " << number_text(invocation.run_timeout_seconds) << '\n';
+    count("run_memory_mib", invocation.run_memory_mib);
   }
   count("runs_done", invocation.runs_done);
   count("failures", invocation.failures);

@@ -44,6 +44,9 @@ struct ManifestInvocation {
   std::size_t runs_skipped = 0;      // experiment: already in runs.csv
   std::size_t runs_done = 0;         // rows it wrote
   std::size_t failures = 0;          // rows with an error status
+  // experiment: the guards its runs ran under (RunGuards; 0: no limit)
+  double run_timeout_seconds = 0;
+  std::size_t run_memory_mib = 0;
 };
 
 struct Manifest {

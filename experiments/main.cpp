@@ -60,6 +60,19 @@ replan::experiments::ProgressLine::Style progress_style() {
                                : replan::experiments::ProgressLine::Style::log_lines;
 }
 
+void add_run_guards(CLI::App& command, replan::experiments::RunGuards& guards) {
+  command
+      .add_option("--run-timeout", guards.timeout_seconds,
+                  "Wall-clock seconds after which a run is killed and recorded as a timeout (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
+  command
+      .add_option("--run-memory", guards.memory_mib,
+                  "Address space of a run in MiB; beyond it the run is an out-of-memory error (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 30));
+}
+
 void add_experiment(CLI::App& app, replan::experiments::ExperimentOptions& options) {
   CLI::App* experiment =
       app.add_subcommand("experiment", "Run every (scenario, planner, run) of experiment files into DIR/runs.csv");
@@ -67,16 +80,7 @@ void add_experiment(CLI::App& app, replan::experiments::ExperimentOptions& optio
   experiment->add_option("--out", options.out, "Output folder: runs.csv and manifest.toml")->required();
   experiment->add_option("--jobs", options.jobs, "Runs at a time (default: one per hardware thread)")
       ->check(CLI::PositiveNumber);
-  experiment
-      ->add_option("--run-timeout", options.guards.timeout_seconds,
-                   "Wall-clock seconds after which a run is killed and recorded as a timeout (0: none)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
-  experiment
-      ->add_option("--run-memory", options.guards.memory_mib,
-                   "Address space of a run in MiB; beyond it the run is an out-of-memory error (0: none)")
-      ->capture_default_str()
-      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 30));
+  add_run_guards(*experiment, options.guards);
   experiment->add_option("--shard", options.shard, "Run only part K of N of the runs (K/N, from 1/N to N/N)");
   experiment->add_flag_callback(
       "--no-resume", [&options] { options.resume = false; },
@@ -146,6 +150,7 @@ void add_reproduce(CLI::App& app, replan::experiments::ReproduceOptions& options
       ->check(CLI::PositiveNumber);
   reproduce->add_option("--experiments", options.experiments, "Run these experiment files instead of the thesis's")
       ->check(CLI::ExistingFile);
+  add_run_guards(*reproduce, options.guards);
   options.experiment_folder = REPLAN_EXPERIMENTS_DIR;
   options.thesis_reference = REPLAN_REFERENCE_DIR;
   options.plots = REPLAN_PLOTS_DIR;

@@ -43,6 +43,7 @@ void reproduce(const ReproduceOptions& options, std::ostream& out, std::ostream&
   experiment.files = reproduction_files(options);
   experiment.out = folder;
   experiment.jobs = options.jobs;
+  experiment.guards = options.guards;
   const ExperimentOutcome outcome = run_experiment(experiment, log, style);
   log << "replan: experiments done in " << elapsed_since(start) << '\n';
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "experiments/experiment_progress.h"
+#include "experiments/experiment_runner.h"
 
 namespace replan::experiments {
 
@@ -23,6 +24,7 @@ struct ReproduceOptions {
   std::size_t jobs = 0;                      // 0: one per hardware thread
   // Other experiment files instead of the thesis's (a researcher's own, or a test's).
   std::vector<std::filesystem::path> experiments;
+  RunGuards guards;
   // Where the bundled pieces live: data/experiments/, data/reference/, experiments/plots/, paper/.
   std::filesystem::path experiment_folder;
   std::filesystem::path thesis_reference;

@@ -196,6 +196,8 @@ TEST_CASE("the output folder describes itself", "[runner]") {
   CHECK(invocation.started <= invocation.finished);
   CHECK(invocation.jobs == 2);
   CHECK(invocation.runs_done == 12);
+  CHECK(invocation.run_timeout_seconds == replan::experiments::RunGuards{}.timeout_seconds);
+  CHECK(invocation.run_memory_mib == replan::experiments::RunGuards{}.memory_mib);
   // Every setting, defaults included, and each planner run in the scenario.
   const auto& corridor = manifest->scenarios.at("tiny-corridor");
   CHECK(corridor.keys.at("runs") == "3");
@@ -205,10 +207,18 @@ TEST_CASE("the output folder describes itself", "[runner]") {
   CHECK(corridor.planners.contains("rrt-connect"));
   CHECK(manifest->scenarios.at("tiny-speeds-200").keys.at("robot_speed") == "200.0");
 
-  run("tiny", out);
+  // Each invocation records the guards its runs ran under.
+  ExperimentOptions rerun;
+  rerun.files = {experiment("tiny")};
+  rerun.out = out;
+  rerun.guards = {12.5, 300};
+  std::ostringstream log;
+  run_experiment(rerun, log, ProgressLine::Style::log_lines);
   manifest = read_manifest(out);
   REQUIRE(manifest->invocations.size() == 2);
   CHECK(manifest->invocations[1].runs_skipped == 12);
+  CHECK(manifest->invocations[1].run_timeout_seconds == 12.5);
+  CHECK(manifest->invocations[1].run_memory_mib == 300);
   CHECK(manifest->experiments.size() == 1);
 }
 
