@@ -20,9 +20,17 @@
 //   an obstacle comes nearer to it (its clearance penalty grows).
 // - A change's footprint is grown by the robot's half-size, τ and one unit for rounding
 //   before it is compared with the segments (epn_path.h).
+// - `epn` starts a new random population when its population has had no feasible path
+//   for `restart_after` generations: an unfeasible population converges on paths that all
+//   cross the same obstacle, where eq. 2.2 is flat, and on a maze whose way a revealed
+//   obstacle closed it stays there for good. The generations to a first feasible path are
+//   heavy-tailed (on map 2 from the start: median about 400, a few runs over 10^5), so
+//   starting afresh is faster than waiting. `rrt-epn` rescues its population with RRT
+//   instead.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -37,6 +45,8 @@ struct EpnSettings {
   EpnWeights weights;
   std::size_t random_nodes = 5;  // most intermediate nodes of a random individual
   std::size_t patience = 100;    // generations without a gain before the navigator rests
+  // Generations without a feasible individual before a new random population; none: never.
+  std::optional<std::size_t> restart_after;
 };
 
 // The parameters `epn` and `rrt-epn` share, and the settings they give.
@@ -69,11 +79,15 @@ class EpnNavigator {
   Path offer(geometry::Point robot);
 
   const EpnPopulation& population() const { return population_; }
+  // How many times the population started afresh (`restart_after`).
+  std::uint64_t restarts() const { return restarts_; }
 
  private:
   // Feasible and without a gain for `patience` generations: no more evolution until the
   // world comes nearer to the path followed.
   bool resting() const;
+  // A new random population in place of one that has found nothing feasible for long.
+  void restart();
 
   EpnSettings settings_;
   EpnPopulation population_;
@@ -87,6 +101,8 @@ class EpnNavigator {
   std::optional<std::size_t> resting_on_;
   double followed_clearance_ = 0;  // its clearance penalty then
   std::size_t idle_generations_ = 0;
+  std::size_t unfeasible_generations_ = 0;  // since the population last held a feasible path
+  std::uint64_t restarts_ = 0;
 };
 
 // The planner `epn`.

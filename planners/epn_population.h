@@ -88,6 +88,8 @@ class EpnPopulation {
   // replaces the worst individual.
   void add(EpnPath path);
   std::size_t size() const { return individuals_.size(); }
+  // Drops every individual; the operator probabilities stay as they have adapted.
+  void clear() { individuals_.clear(); }
   const std::vector<EpnIndividual>& individuals() const { return individuals_; }
   // Navigation edits individuals in place (new robot position, changes of the world);
   // evaluate() then brings them up to date.

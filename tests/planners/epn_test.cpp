@@ -10,6 +10,7 @@
 #include "geometry/map_reader.h"
 #include "support/dynamic_office.h"
 #include "support/planner_harness.h"
+#include "support/test_scale.h"
 
 using replan::geometry::Point;
 using replan::planners::Budget;
@@ -33,6 +34,16 @@ replan::planners::ParameterValues defaults() {
   replan::planners::ParameterValues values;
   for (const auto& declaration : epn_description().parameters) values[declaration.name] = declaration.default_value;
   return values;
+}
+
+// The thesis's partially known map 2, cut off after `cutoff_seconds`.
+replan::experiments::Scenario partially_known_map2(double cutoff_seconds) {
+  const auto scenarios = replan::experiments::read_scenarios(std::filesystem::path(REPLAN_SOURCE_DIR) /
+                                                             "data/scenarios/partially-known-map2.toml");
+  REQUIRE(scenarios.size() == 1);
+  auto scenario = scenarios.front();
+  scenario.cutoff_seconds = cutoff_seconds;
+  return scenario;
 }
 
 }  // namespace
@@ -110,12 +121,28 @@ TEST_CASE("EP/N reaches the goal among the thesis's moving obstacles in most run
 // A robot that keeps to the path it follows while the population rests reaches the goal
 // (map 2's start and goal are about 1200 units apart, at most 2 min of driving).
 TEST_CASE("a resting population keeps the robot on the path it follows", "[epn]") {
-  const auto scenarios = replan::experiments::read_scenarios(std::filesystem::path(REPLAN_SOURCE_DIR) /
-                                                             "data/scenarios/partially-known-map2.toml");
-  REQUIRE(scenarios.size() == 1);
-  auto scenario = scenarios.front();
-  scenario.cutoff_seconds = 120;
+  const auto scenario = partially_known_map2(120);
   const auto record = replan::experiments::simulate_run(scenario, epn_description(), 4);
   CHECK(record.success);
   CHECK(record.path_length < 4000);
+}
+
+// On the partially known map 2, revealed obstacles close the way the robot was taking;
+// the population then converged on paths that all cross one obstacle (eq. 2.2 at 2, a
+// plateau no operator leaves), and 6 of runs 0-9 ended at the cutoff with the robot
+// waiting. A population that starts afresh after finding nothing feasible for long gets
+// out. Map 2's start and goal are about 1200 units apart, 8 s of driving: 2 min leave
+// room for many new populations, and the issue asks for the goal in most runs.
+TEST_CASE("a population that finds nothing feasible for long starts afresh", "[epn]") {
+  const auto scenario = partially_known_map2(120);
+  const int runs = replan::testing::scaled_cases(10);
+  int successes = 0;
+  int restarted = 0;
+  for (int run = 0; run < runs; ++run) {
+    const auto record = replan::experiments::simulate_run(scenario, epn_description(), run);
+    successes += record.success;
+    restarted += record.restarts > 1;  // the first population counts as one
+  }
+  CHECK(successes >= (runs * 8 + 9) / 10);  // 8 of 10, rounded up
+  CHECK(restarted >= 1);
 }
