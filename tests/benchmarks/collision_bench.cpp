@@ -10,6 +10,7 @@
 
 #include "geometry/map_collision_checker.h"
 #include "geometry/map_reader.h"
+#include "support/floating_slab_test.h"
 
 namespace {
 
@@ -32,24 +33,6 @@ std::vector<Segment> rrt_segments() {
     segments.push_back({p, {p.x + l * std::cos(a), p.y + l * std::sin(a)}});
   }
   return segments;
-}
-
-bool floating_slab_test(const Segment& s, const Box& b) {
-  double low = 0, high = 1;
-  const double d[2] = {s.target.x - s.source.x, s.target.y - s.source.y};
-  const double o[2] = {s.source.x, s.source.y};
-  const double lo[2] = {b.min.x, b.min.y}, hi[2] = {b.max.x, b.max.y};
-  for (int axis = 0; axis < 2; ++axis) {
-    if (d[axis] == 0) {
-      if (o[axis] < lo[axis] || o[axis] > hi[axis]) return false;
-      continue;
-    }
-    double t0 = (lo[axis] - o[axis]) / d[axis], t1 = (hi[axis] - o[axis]) / d[axis];
-    if (t0 > t1) std::swap(t0, t1);
-    low = std::max(low, t0);
-    high = std::min(high, t1);
-  }
-  return low <= high;
 }
 
 void SegmentLoopOverAllRectanglesCgal(benchmark::State& state) {
@@ -91,7 +74,7 @@ void SegmentGridFloatingPoint(benchmark::State& state) {
   for (auto _ : state) {
     const Segment& s = segments[i++ % segments.size()];
     benchmark::DoNotOptimize(checker.static_obstacles().visit_candidates(
-        s, [&s](const IndexedBox& candidate) { return floating_slab_test(s, candidate.box); }));
+        s, [&s](const IndexedBox& candidate) { return replan::testing::floating_slab_test(s, candidate.box); }));
   }
 }
 BENCHMARK(SegmentGridFloatingPoint)->Arg(8)->Arg(16)->Arg(32)->Arg(64);

@@ -8,6 +8,7 @@
 #include "geometry/map_reader.h"
 #include "geometry/segment_box.h"
 #include "support/exact_oracle.h"
+#include "support/floating_slab_test.h"
 #include "support/segment_cases.h"
 #include "support/test_scale.h"
 
@@ -224,29 +225,6 @@ TEST_CASE("inflation that cannot be exact rounds outward: never free where the o
   CHECK(free_but_blocked == 0);
 }
 
-namespace {
-
-// The textbook slab test in doubles, as many planners write it.
-bool floating_slab_test(const Segment& s, const Box& b) {
-  double low = 0, high = 1;
-  const double d[2] = {s.target.x - s.source.x, s.target.y - s.source.y};
-  const double o[2] = {s.source.x, s.source.y};
-  const double lo[2] = {b.min.x, b.min.y}, hi[2] = {b.max.x, b.max.y};
-  for (int axis = 0; axis < 2; ++axis) {
-    if (d[axis] == 0) {
-      if (o[axis] < lo[axis] || o[axis] > hi[axis]) return false;
-      continue;
-    }
-    double t0 = (lo[axis] - o[axis]) / d[axis], t1 = (hi[axis] - o[axis]) / d[axis];
-    if (t0 > t1) std::swap(t0, t1);
-    low = std::max(low, t0);
-    high = std::min(high, t1);
-  }
-  return low <= high;
-}
-
-}  // namespace
-
 TEST_CASE("a floating-point slab test errs on grazing segments where the exact test does not", "[collision][oracle]") {
   // Segments through a corner of the box [0.1, 0.7] x [0.2, 0.9], with ends mirrored and
   // rounded: each either grazes the corner exactly, clips it, or misses it by an ulp.
@@ -260,7 +238,7 @@ TEST_CASE("a floating-point slab test errs on grazing segments where the exact t
     const Point p{corner.x + offset(random), corner.y + offset(random)};
     const Segment s{p, {2 * corner.x - p.x, 2 * corner.y - p.y}};
     const bool truth = replan::testing::exact_entry(s, exact_box).has_value();
-    slab_wrong += floating_slab_test(s, box) != truth;
+    slab_wrong += replan::testing::floating_slab_test(s, box) != truth;
     exact_wrong += replan::geometry::do_intersect(s, box) != truth;
   }
   CHECK(exact_wrong == 0);
