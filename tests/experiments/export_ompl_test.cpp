@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "experiments/experiment_runs_file.h"
+#include "support/test_files.h"
 
 namespace fs = std::filesystem;
 using replan::experiments::RunRecord;
@@ -32,10 +32,8 @@ RunRecord record(const std::string& scenario, const std::string& planner, int ru
   return r;
 }
 
-fs::path exported_folder() {
-  const fs::path folder = fs::temp_directory_path() / "replan-export-ompl-test";
-  fs::remove_all(folder);
-  fs::create_directories(folder);
+fs::path exported_folder(const std::string& name) {
+  const fs::path folder = replan::test_support::fresh_folder(name);
   std::vector<replan::experiments::RunRow> rows;
   for (int run = 0; run < 3; ++run) {
     rows.push_back(replan::experiments::ok_row(record("static-map1", "rrt-connect", run, true)));
@@ -47,21 +45,14 @@ fs::path exported_folder() {
   return folder;
 }
 
-std::string text_of(const fs::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 TEST_CASE("export-ompl writes one log a scenario in OMPL's benchmark format", "[export-ompl]") {
-  const fs::path folder = exported_folder();
+  const fs::path folder = exported_folder("export-ompl-logs");
   const auto logs = replan::experiments::export_ompl_logs(folder);
   REQUIRE(logs.size() == 2);
   CHECK(logs[0] == folder / "ompl" / "dynamic-map1.log");
-  const std::string log = text_of(folder / "ompl" / "static-map1.log");
+  const std::string log = replan::test_support::contents(folder / "ompl" / "static-map1.log");
   CHECK_THAT(log, Catch::StartsWith("replan version unknown\nExperiment static-map1\n0 experiment properties\n"));
   CHECK_THAT(log, Catch::Contains("\n2 planners\nompl:RRTConnect\n0 common properties\n15 properties for each run\n"
                                   "time REAL\nsolved BOOLEAN\n"));
@@ -72,7 +63,7 @@ TEST_CASE("export-ompl writes one log a scenario in OMPL's benchmark format", "[
 
 #ifdef REPLAN_OMPL_BENCHMARK_STATISTICS
 TEST_CASE("OMPL's ompl_benchmark_statistics builds its database from the export", "[export-ompl]") {
-  const fs::path folder = exported_folder();
+  const fs::path folder = exported_folder("export-ompl-database");
   const auto logs = replan::experiments::export_ompl_logs(folder);
   const fs::path database = folder / "benchmark.db";
   std::string command = std::string(REPLAN_OMPL_BENCHMARK_STATISTICS) + " -d " + database.string();
@@ -94,7 +85,7 @@ TEST_CASE("OMPL's ompl_benchmark_statistics builds its database from the export"
   // Two experiments; two planner configurations (OMPL's database shares rrt-connect's
   // between the scenarios, its settings being the same); eight runs; OMPL's RRT-Connect solved 2 of 3 with 1000 + 1001
   // + 1002 checks; dynamic-map1's second run threw: status error (1), not solved, no time.
-  CHECK(text_of(answer) == "2\n2\n8\n(2, 3003, 2)\n[(0, 1, 6.5), (1, 0, None)]\n");
+  CHECK(replan::test_support::contents(answer) == "2\n2\n8\n(2, 3003, 2)\n[(0, 1, 6.5), (1, 0, None)]\n");
   fs::remove_all(folder);
 }
 #endif
