@@ -42,8 +42,10 @@ void Race(benchmark::State& state, const std::string& map, const std::string& pl
   const planners::PlannerDescription& planner = *planners::find_planner(planner_name);
   const planners::WorldChanges none;
   std::uint64_t seed = 0, checks = 0, lookups_total = 0, solved = 0;
+  // Built once, as `replan bench` does outside its timing: the race times planning alone.
+  auto known = make_collision_checker(race.map, geometry::HiddenObstacles::included);
   for (auto _ : state) {
-    const auto known = make_collision_checker(race.map, geometry::HiddenObstacles::included);
+    known.reset_collision_checks();
     geometry::LookupCounter lookups;
     planners::PlannerSetup setup;
     setup.lookups = &lookups;
