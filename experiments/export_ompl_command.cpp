@@ -12,6 +12,7 @@
 
 #include "experiments/experiment_manifest.h"
 #include "experiments/experiment_runs_file.h"
+#include "geometry/parse_decimal.h"
 
 namespace replan::experiments {
 namespace {
@@ -91,16 +92,7 @@ std::string plain(const std::string& toml_text) {
   return toml_text;
 }
 
-bool is_number(const std::string& text) {
-  if (text.empty()) return false;
-  std::size_t used = 0;
-  try {
-    std::stod(text, &used);
-  } catch (const std::logic_error&) {
-    return false;
-  }
-  return used == text.size();
-}
+bool is_number(const std::string& text) { return geometry::parse_finite_decimal(text).value.has_value(); }
 
 // Experiment properties become columns of OMPL's experiments table: SQL names.
 std::string column_name(const std::string& key) {
@@ -167,7 +159,8 @@ void write_log(std::ostream& out, const std::string& scenario, const ScenarioRun
   for (const auto& [planner, rows] : runs.by_planner) {
     most_runs = std::max(most_runs, rows.size());
     for (const RunRow* row : rows) {
-      if (is_number(row->value("planning_cpu_seconds"))) cpu_seconds += std::stod(row->value("planning_cpu_seconds"));
+      if (const auto cpu = geometry::parse_finite_decimal(row->value("planning_cpu_seconds")).value)
+        cpu_seconds += *cpu;
     }
   }
   out << most_runs << " runs per planner\n";
