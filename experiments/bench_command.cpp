@@ -157,6 +157,8 @@ RaceRun race(const Problem& problem, const Contender& contender, const planners:
   return run;
 }
 
+// Not statistics.h's median: unsolved runs are +inf here, and its interpolation gives NaN
+// between two of them where the median is "unsolved".
 template <typename Value>
 double median(std::vector<Value> values) {
   if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
