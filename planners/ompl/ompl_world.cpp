@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/segment_box.h"
 #include "planners/sampling.h"
 
 namespace replan::planners::ompl_bridge {
@@ -92,8 +93,7 @@ bool CertifiedMotionValidator::checkMotion(const ob::State* from, const ob::Stat
   double parameter = contact->parameter * 0.999;
   geometry::Point last = motion.source;
   for (int attempt = 0; attempt < 4 && parameter > 0; ++attempt, parameter *= 0.5) {
-    const geometry::Point candidate{motion.source.x + parameter * (motion.target.x - motion.source.x),
-                                    motion.source.y + parameter * (motion.target.y - motion.source.y)};
+    const geometry::Point candidate = geometry::point_at(motion, parameter);
     if (view_->known->is_free(geometry::Segment{motion.source, candidate})) {
       last = candidate;
       break;
