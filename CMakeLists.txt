@@ -61,6 +61,15 @@ endif()
 # CGAL's interval filter needs the FPU rounding mode it sets; keep the compiler from folding it away.
 target_compile_options(replan_options INTERFACE -frounding-math)
 
+# One static library per layer folder, linking only the layers below it; the include check
+# in tests/ (layering_test.cpp) keeps the sources to the same order.
+function(replan_layer target folder)
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${folder}/*.cpp)
+  add_library(${target} STATIC ${layer_sources})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${target} PUBLIC replan_options ${ARGN})
+endfunction()
+
 add_subdirectory(geometry)
 add_subdirectory(planners)
 add_subdirectory(experiments)

@@ -1,12 +1,13 @@
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp
+                                             ${CMAKE_CURRENT_SOURCE_DIR}/architecture/*.cpp)
 # OMPL's planners are tested when replan is built with them.
 if(NOT OMPL_FOUND)
   list(FILTER test_sources EXCLUDE REGEX "/planners/ompl/")
 endif()
 add_executable(replan_tests main.cpp ${test_sources} ${support_sources})
 target_include_directories(replan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(replan_tests PRIVATE replan_experiments replan_planners replan_geometry
+target_link_libraries(replan_tests PRIVATE replan_experiments
                                            CGAL::CGAL PkgConfig::GMPXX Catch2::Catch2)
 target_compile_definitions(replan_tests PRIVATE REPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(REPLAN_SANITIZE)

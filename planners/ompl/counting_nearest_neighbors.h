@@ -10,7 +10,7 @@
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <vector>
 
-#include "geometry/nearest_neighbors.h"
+#include "geometry/nearest/nearest_neighbors.h"
 
 namespace replan::planners::ompl_bridge {
 

@@ -15,8 +15,8 @@
 #include <utility>
 #include <vector>
 
+#include "planners/core/planner.h"
 #include "planners/ompl/ompl_world.h"
-#include "planners/planner.h"
 
 namespace replan::planners::ompl_bridge {
 

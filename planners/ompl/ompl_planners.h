@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "planners/planner_catalogue.h"
+#include "planners/core/planner_description.h"
 
 namespace replan::planners {
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "geometry/segment_box.h"
-#include "planners/sampling.h"
+#include "geometry/exact/segment_box.h"
+#include "planners/core/sampling.h"
 
 namespace replan::planners::ompl_bridge {
 

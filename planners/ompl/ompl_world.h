@@ -11,8 +11,8 @@
 
 #include <memory>
 
-#include "geometry/collision_checker.h"
-#include "planners/random.h"
+#include "geometry/base/random.h"
+#include "geometry/collision/collision_checker.h"
 
 namespace replan::planners::ompl_bridge {
 

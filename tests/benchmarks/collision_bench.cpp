@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "geometry/map_collision_checker.h"
-#include "geometry/map_reader.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/maps/map_reader.h"
 #include "support/floating_slab_test.h"
 
 namespace {

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/logarithmic_nearest.h"
-#include "geometry/nearest_neighbors.h"
+#include "geometry/nearest/logarithmic_nearest.h"
+#include "geometry/nearest/nearest_neighbors.h"
 
 using replan::geometry::LogarithmicNearest;
 using replan::geometry::LookupCounter;

@@ -7,10 +7,10 @@
 
 #include <string>
 
-#include "geometry/map_collision_checker.h"
-#include "geometry/map_reader.h"
-#include "geometry/movingai_map_reader.h"
-#include "planners/planner_catalogue.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/maps/map_reader.h"
+#include "geometry/maps/movingai_map_reader.h"
+#include "planners/catalogue/planner_catalogue.h"
 
 namespace {
 
@@ -49,7 +49,7 @@ void Race(benchmark::State& state, const std::string& map, const std::string& pl
     geometry::LookupCounter lookups;
     planners::PlannerSetup setup;
     setup.lookups = &lookups;
-    setup.random = planners::Random::stream({0xbe7c4, seed++ % 50});
+    setup.random = Random::stream({0xbe7c4, seed++ % 50});
     for (const auto& declaration : planner.parameters) setup.parameters[declaration.name] = declaration.default_value;
     if (setup.parameters.contains("motion_validation")) setup.parameters["motion_validation"] = validation;
     const auto planning = planner.make(std::move(setup));

@@ -13,7 +13,7 @@
 #include <random>
 #include <vector>
 
-#include "geometry/swept_contact.h"
+#include "geometry/exact/swept_contact.h"
 
 namespace {
 

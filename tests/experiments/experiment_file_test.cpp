@@ -1,4 +1,4 @@
-#include "experiments/experiment_file.h"
+#include "experiments/runner/experiment_file.h"
 
 #include <unistd.h>
 
@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "experiments/experiment_command.h"
-#include "experiments/scenario_error.h"
+#include "experiments/runner/experiment.h"
+#include "experiments/scenario/scenario_error.h"
 
 namespace fs = std::filesystem;
 using replan::experiments::ExperimentOptions;

@@ -1,13 +1,13 @@
 // The OMPL benchmark log export, read back by OMPL's own ompl_benchmark_statistics into
 // its SQLite database, which Python's sqlite3 then queries.
-#include "experiments/export_ompl_command.h"
+#include "experiments/report/ompl_export.h"
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
-#include "experiments/experiment_runs_file.h"
+#include "experiments/runner/experiment_runs_file.h"
 #include "support/test_files.h"
 
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "experiments/figure_command.h"
+#include "experiments/report/figures.h"
 
 #include <unistd.h>
 
@@ -7,11 +7,11 @@
 #include <fstream>
 #include <iterator>
 
-#include "experiments/experiment_runs_file.h"
-#include "experiments/external_program.h"
-#include "experiments/figure_data.h"
-#include "experiments/report_summary.h"
-#include "experiments/report_thesis.h"
+#include "experiments/report/external_program.h"
+#include "experiments/report/figure_data.h"
+#include "experiments/report/report_summary.h"
+#include "experiments/report/report_thesis.h"
+#include "experiments/runner/experiment_runs_file.h"
 #include "support/test_files.h"
 
 namespace fs = std::filesystem;
@@ -98,7 +98,7 @@ TEST_CASE("replan figures draws every figure with gnuplot, as SVG and PDF", "[fi
   fs::copy_file(fixture, folder / "runs.csv");
   replan::experiments::FigureOptions options;
   options.folder = folder;
-  options.plots = source("experiments/plots");
+  options.plots = source("experiments/report/plots");
   options.thesis_reference = source("tests/data/reference-small");
   const replan::experiments::FigureList list = replan::experiments::write_figures(options);
   CHECK(list.sweeps == std::vector<std::string>{"sweep-moving-map1-times", "sweep-moving-map1-success"});
@@ -125,7 +125,7 @@ TEST_CASE("replan figures needs gnuplot and says so", "[figures]") {
   ::setenv("PATH", folder.c_str(), 1);
   replan::experiments::FigureOptions options;
   options.folder = folder;
-  options.plots = source("experiments/plots");
+  options.plots = source("experiments/report/plots");
   CHECK_THROWS_WITH(replan::experiments::write_figures(options),
                     Catch::Contains("gnuplot is not on PATH") && Catch::Contains("gnuplot-nox"));
   ::setenv("PATH", saved.c_str(), 1);

@@ -1,4 +1,4 @@
-#include "experiments/merge_command.h"
+#include "experiments/runner/merge.h"
 
 #include <unistd.h>
 
@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <sstream>
 
-#include "experiments/experiment_command.h"
-#include "experiments/experiment_manifest.h"
-#include "experiments/experiment_runs_file.h"
-#include "experiments/experiment_shard.h"
+#include "experiments/runner/experiment.h"
+#include "experiments/runner/experiment_manifest.h"
+#include "experiments/runner/experiment_runs_file.h"
+#include "experiments/runner/experiment_shard.h"
 #include "support/run_rows.h"
 
 namespace fs = std::filesystem;

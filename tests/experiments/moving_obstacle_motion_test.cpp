@@ -11,12 +11,13 @@
 #include <utility>
 #include <vector>
 
-#include "experiments/moving_obstacle_motion.h"
-#include "experiments/moving_obstacle_starts.h"
-#include "geometry/box_ops.h"
-#include "geometry/map_reader.h"
+#include "experiments/sim/moving_obstacle_motion.h"
+#include "experiments/sim/moving_obstacle_starts.h"
+#include "geometry/exact/box_ops.h"
+#include "geometry/maps/map_reader.h"
 #include "support/exact_oracle.h"
 
+using replan::Random;
 using replan::experiments::complete_starts;
 using replan::experiments::MovingObstacleMotion;
 using replan::experiments::Square;
@@ -26,7 +27,6 @@ using replan::geometry::Map;
 using replan::geometry::Obstacle;
 using replan::geometry::ObstacleKind;
 using replan::geometry::Point;
-using replan::planners::Random;
 
 namespace {
 

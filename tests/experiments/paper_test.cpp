@@ -1,4 +1,4 @@
-#include "experiments/paper_command.h"
+#include "experiments/report/paper.h"
 
 #include <unistd.h>
 
@@ -7,9 +7,9 @@
 #include <fstream>
 #include <iterator>
 
-#include "experiments/external_program.h"
-#include "experiments/figure_command.h"
-#include "experiments/report_command.h"
+#include "experiments/report/external_program.h"
+#include "experiments/report/figures.h"
+#include "experiments/report/report.h"
 #include "support/test_files.h"
 
 namespace fs = std::filesystem;
@@ -38,7 +38,7 @@ TEST_CASE("replan paper sets the paper around a report's tables and figures", "[
   report.folder = folder;
   report.thesis_reference = source("data/reference");
   replan::experiments::write_report(report);
-  replan::experiments::write_figures({folder, source("experiments/plots"), source("data/reference")});
+  replan::experiments::write_figures({folder, source("experiments/report/plots"), source("data/reference")});
 
   const fs::path pdf = replan::experiments::build_paper({folder, source("paper")});
   CHECK(pdf == folder / "paper.pdf");

@@ -1,8 +1,8 @@
-#include "experiments/planner_parameters.h"
+#include "experiments/scenario/planner_parameters.h"
 
 #include <catch2/catch.hpp>
 
-#include "experiments/scenario_error.h"
+#include "experiments/scenario/scenario_error.h"
 
 using replan::experiments::check_planner_names;
 using replan::experiments::resolve_planner_parameters;

@@ -1,4 +1,4 @@
-#include "experiments/report_rankings.h"
+#include "experiments/report/report_rankings.h"
 
 #include <unistd.h>
 
@@ -8,9 +8,9 @@
 #include <iterator>
 #include <sstream>
 
-#include "experiments/experiment_runs_file.h"
-#include "experiments/report_summary.h"
-#include "experiments/report_thesis.h"
+#include "experiments/report/report_summary.h"
+#include "experiments/report/report_thesis.h"
+#include "experiments/runner/experiment_runs_file.h"
 #include "support/test_files.h"
 
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "experiments/report_command.h"
+#include "experiments/report/report.h"
 
 #include <unistd.h>
 
@@ -7,9 +7,9 @@
 #include <fstream>
 #include <iterator>
 
-#include "experiments/experiment_runs_file.h"
-#include "experiments/report_summary.h"
-#include "experiments/report_thesis.h"
+#include "experiments/report/report_summary.h"
+#include "experiments/report/report_thesis.h"
+#include "experiments/runner/experiment_runs_file.h"
 #include "support/test_files.h"
 
 namespace fs = std::filesystem;

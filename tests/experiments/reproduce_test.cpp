@@ -1,4 +1,4 @@
-#include "experiments/reproduce_command.h"
+#include "experiments/report/reproduction.h"
 
 #include <unistd.h>
 
@@ -8,9 +8,9 @@
 #include <iterator>
 #include <sstream>
 
-#include "experiments/experiment_file.h"
-#include "experiments/experiment_runs_file.h"
-#include "experiments/external_program.h"
+#include "experiments/report/external_program.h"
+#include "experiments/runner/experiment_file.h"
+#include "experiments/runner/experiment_runs_file.h"
 #include "support/test_files.h"
 
 namespace fs = std::filesystem;
@@ -23,7 +23,7 @@ ReproduceOptions bundled_options() {
   ReproduceOptions options;
   options.experiment_folder = source("data/experiments");
   options.thesis_reference = source("data/reference");
-  options.plots = source("experiments/plots");
+  options.plots = source("experiments/report/plots");
   options.paper = source("paper");
   return options;
 }

@@ -1,4 +1,4 @@
-#include "experiments/robot_motion.h"
+#include "experiments/sim/robot_motion.h"
 
 #include <catch2/catch.hpp>
 

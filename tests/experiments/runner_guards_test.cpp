@@ -7,10 +7,10 @@
 #include <map>
 #include <sstream>
 
-#include "experiments/child_process.h"
-#include "experiments/experiment_file.h"
-#include "experiments/experiment_runner.h"
-#include "experiments/experiment_runs_file.h"
+#include "experiments/runner/child_process.h"
+#include "experiments/runner/experiment_file.h"
+#include "experiments/runner/experiment_runner.h"
+#include "experiments/runner/experiment_runs_file.h"
 #include "support/misbehaving_planners.h"
 
 namespace fs = std::filesystem;

@@ -10,10 +10,10 @@
 #include <sstream>
 #include <thread>
 
-#include "experiments/experiment_command.h"
-#include "experiments/experiment_csv.h"
-#include "experiments/experiment_manifest.h"
-#include "experiments/experiment_runs_file.h"
+#include "experiments/runner/experiment.h"
+#include "experiments/runner/experiment_manifest.h"
+#include "experiments/runner/experiment_runs_file.h"
+#include "geometry/base/csv.h"
 #include "support/run_rows.h"
 #include "support/test_files.h"
 
@@ -249,8 +249,8 @@ TEST_CASE("one experiment at a time writes a folder", "[runner]") {
 }
 
 TEST_CASE("CSV fields with commas and quotes read back; line breaks become spaces", "[runner]") {
-  using replan::experiments::csv_line;
-  using replan::experiments::split_csv_line;
+  using replan::csv_line;
+  using replan::split_csv_line;
   const std::vector<std::string> fields{"plain", "a, comma", "a \"quote\"", "", "two\nlines"};
   const std::string line = csv_line(fields);
   CHECK(line == "plain,\"a, comma\",\"a \"\"quote\"\"\",,two lines\n");

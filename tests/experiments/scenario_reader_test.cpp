@@ -6,12 +6,12 @@
 
 #include <catch2/catch.hpp>
 
-#include "experiments/moving_positions_reader.h"
-#include "experiments/scenario.h"
-#include "experiments/scenario_error.h"
-#include "experiments/scenario_keys.h"
-#include "experiments/scenario_reader.h"
-#include "geometry/map_reader.h"
+#include "experiments/scenario/moving_positions_reader.h"
+#include "experiments/scenario/scenario.h"
+#include "experiments/scenario/scenario_error.h"
+#include "experiments/scenario/scenario_keys.h"
+#include "experiments/scenario/scenario_reader.h"
+#include "geometry/maps/map_reader.h"
 
 namespace {
 

@@ -1,11 +1,11 @@
-#include "experiments/simulation.h"
+#include "experiments/sim/simulation.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <sstream>
 
-#include "planners/planner_catalogue.h"
-#include "planners/rrt_connect.h"
+#include "planners/catalogue/planner_catalogue.h"
+#include "planners/rrt/rrt_connect.h"
 #include "support/test_files.h"
 
 using replan::experiments::ClockMode;

@@ -1,4 +1,4 @@
-#include "experiments/statistics.h"
+#include "experiments/report/statistics.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

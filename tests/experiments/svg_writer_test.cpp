@@ -14,8 +14,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "experiments/svg_writer.h"
-#include "geometry/map_reader.h"
+#include "experiments/sim/svg_writer.h"
+#include "geometry/maps/map_reader.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "experiments/verify_command.h"
+#include "experiments/cli/verify_command.h"
 
 #include <catch2/catch.hpp>
 #include <sstream>

@@ -1,10 +1,10 @@
-#include "experiments/world.h"
+#include "experiments/sim/world.h"
 
 #include <catch2/catch.hpp>
 
-#include "experiments/robot_motion.h"
-#include "experiments/square.h"
-#include "geometry/map_reader.h"
+#include "experiments/sim/robot_motion.h"
+#include "experiments/sim/square.h"
+#include "geometry/maps/map_reader.h"
 
 using replan::experiments::drive;
 using replan::experiments::Environment;
@@ -32,7 +32,7 @@ TEST_CASE("changes pile up until the planner has seen them", "[world]") {
   scenario.moving.half_size = 2;
   const auto map =
       replan::geometry::read_map(std::filesystem::path(REPLAN_SOURCE_DIR) / "tests/data/worlds/corridor.rmap");
-  World world(scenario, map, {Square{{20, 10}, 2}}, replan::planners::Random::stream({7}));
+  World world(scenario, map, {Square{{20, 10}, 2}}, replan::Random::stream({7}));
   const auto footprint = [&world] {
     return replan::experiments::footprint(Square{world.moving_centre(0), world.moving_half_size()});
   };

@@ -3,10 +3,10 @@
 #include <optional>
 #include <random>
 
-#include "geometry/collision_checker.h"
-#include "geometry/map_collision_checker.h"
-#include "geometry/map_reader.h"
-#include "geometry/segment_box.h"
+#include "geometry/collision/collision_checker.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/exact/segment_box.h"
+#include "geometry/maps/map_reader.h"
 #include "support/exact_oracle.h"
 #include "support/floating_slab_test.h"
 #include "support/segment_cases.h"

@@ -12,13 +12,13 @@
 
 #include <catch2/catch.hpp>
 
-#include "geometry/box_ops.h"
-#include "geometry/grid_to_boxes.h"
-#include "geometry/map_error.h"
-#include "geometry/map_reader.h"
-#include "geometry/movingai_map_reader.h"
-#include "geometry/pbm_map_reader.h"
-#include "geometry/text_map_reader.h"
+#include "geometry/exact/box_ops.h"
+#include "geometry/maps/grid_to_boxes.h"
+#include "geometry/maps/map_error.h"
+#include "geometry/maps/map_reader.h"
+#include "geometry/maps/movingai_map_reader.h"
+#include "geometry/maps/pbm_map_reader.h"
+#include "geometry/maps/text_map_reader.h"
 
 namespace {
 

@@ -15,10 +15,10 @@
 
 #include <catch2/catch.hpp>
 
-#include "geometry/brute_force_nearest.h"
-#include "geometry/kd_tree_nearest.h"
-#include "geometry/logarithmic_nearest.h"
-#include "geometry/nearest_neighbors.h"
+#include "geometry/nearest/brute_force_nearest.h"
+#include "geometry/nearest/kd_tree_nearest.h"
+#include "geometry/nearest/logarithmic_nearest.h"
+#include "geometry/nearest/nearest_neighbors.h"
 
 using replan::geometry::BruteForceNearest;
 using replan::geometry::KdTreeNearest;

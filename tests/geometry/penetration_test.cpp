@@ -4,10 +4,10 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "geometry/contact.h"
-#include "geometry/map_collision_checker.h"
-#include "geometry/map_reader.h"
-#include "geometry/penetration.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/collision/penetration.h"
+#include "geometry/exact/contact.h"
+#include "geometry/maps/map_reader.h"
 #include "support/exact_oracle.h"
 #include "support/segment_cases.h"
 #include "support/test_scale.h"

@@ -14,7 +14,7 @@
 #include <string>
 #include <utility>
 
-#include "geometry/swept_contact.h"
+#include "geometry/exact/swept_contact.h"
 #include "support/swept_oracle.h"
 #include "support/test_scale.h"
 

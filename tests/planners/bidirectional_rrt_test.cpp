@@ -1,10 +1,11 @@
-#include "planners/bidirectional_rrt.h"
+#include "planners/core/bidirectional_rrt.h"
 
 #include <catch2/catch.hpp>
 
-#include "planners/extend.h"
-#include "planners/path.h"
+#include "planners/core/extend.h"
+#include "planners/core/path.h"
 
+using replan::Random;
 using replan::geometry::Box;
 using replan::geometry::CollisionChecker;
 using replan::geometry::LookupCounter;
@@ -15,7 +16,6 @@ using replan::planners::BidirectionalRrt;
 using replan::planners::extend;
 using replan::planners::ExtendResult;
 using replan::planners::Path;
-using replan::planners::Random;
 using replan::planners::RrtTree;
 
 namespace {

@@ -1,11 +1,12 @@
-#include "planners/drrt_invalidation.h"
+#include "planners/drrt/drrt_invalidation.h"
 
 #include <catch2/catch.hpp>
 #include <set>
 
-#include "planners/random.h"
+#include "geometry/base/random.h"
 #include "support/exact_oracle.h"
 
+using replan::Random;
 using replan::geometry::Box;
 using replan::geometry::CollisionChecker;
 using replan::geometry::LookupCounter;
@@ -17,7 +18,6 @@ using replan::geometry::Segment;
 using replan::planners::BranchTrimmer;
 using replan::planners::changed_obstacle_boxes;
 using replan::planners::MovedObstacle;
-using replan::planners::Random;
 using replan::planners::RrtTree;
 using replan::planners::WorldChanges;
 using replan::testing::exact_entry;

@@ -1,17 +1,18 @@
-#include "planners/drrt.h"
+#include "planners/drrt/drrt.h"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 
-#include "experiments/simulation.h"
-#include "geometry/map_collision_checker.h"
-#include "geometry/map_reader.h"
-#include "planners/planner_catalogue.h"
+#include "experiments/sim/simulation.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/maps/map_reader.h"
+#include "planners/catalogue/planner_catalogue.h"
 #include "support/dynamic_office.h"
 #include "support/exact_oracle.h"
 #include "support/planner_harness.h"
 #include "support/test_files.h"
 
+using replan::Random;
 using replan::geometry::Box;
 using replan::geometry::Map;
 using replan::geometry::Obstacle;
@@ -23,7 +24,6 @@ using replan::planners::Path;
 using replan::planners::PlannerDescription;
 using replan::planners::PlannerSetup;
 using replan::planners::PlanningContext;
-using replan::planners::Random;
 using replan::planners::WorldChanges;
 
 using replan::test_support::source;

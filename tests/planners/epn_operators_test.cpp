@@ -1,11 +1,12 @@
-#include "planners/epn_operators.h"
+#include "planners/epn/epn_operators.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geometry/map_collision_checker.h"
+#include "geometry/collision/map_collision_checker.h"
 #include "support/exact_oracle.h"
 
+using replan::Random;
 using replan::geometry::Box;
 using replan::geometry::CollisionChecker;
 using replan::geometry::Map;
@@ -18,7 +19,6 @@ using replan::planners::EpnOperatorSettings;
 using replan::planners::EpnOperatorTools;
 using replan::planners::EpnPath;
 using replan::planners::EpnWeights;
-using replan::planners::Random;
 using replan::testing::ExactWorld;
 
 namespace {

@@ -1,4 +1,4 @@
-#include "planners/epn_path.h"
+#include "planners/epn/epn_path.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -1,8 +1,9 @@
-#include "planners/epn_population.h"
+#include "planners/epn/epn_population.h"
 
 #include <catch2/catch.hpp>
 #include <numeric>
 
+using replan::Random;
 using replan::geometry::Box;
 using replan::geometry::CollisionChecker;
 using replan::geometry::Obstacle;
@@ -16,7 +17,6 @@ using replan::planners::EpnPopulation;
 using replan::planners::EpnPopulationSettings;
 using replan::planners::EpnWeights;
 using replan::planners::OperatorProbabilities;
-using replan::planners::Random;
 
 namespace {
 

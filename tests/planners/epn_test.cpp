@@ -1,17 +1,18 @@
-#include "planners/epn.h"
+#include "planners/epn/epn.h"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <memory>
 
-#include "experiments/scenario_reader.h"
-#include "experiments/simulation.h"
-#include "geometry/map_collision_checker.h"
-#include "geometry/map_reader.h"
+#include "experiments/scenario/scenario_reader.h"
+#include "experiments/sim/simulation.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/maps/map_reader.h"
 #include "support/dynamic_office.h"
 #include "support/planner_harness.h"
 #include "support/test_scale.h"
 
+using replan::Random;
 using replan::geometry::Point;
 using replan::planners::Budget;
 using replan::planners::epn_description;
@@ -19,7 +20,6 @@ using replan::planners::EpnNavigator;
 using replan::planners::Path;
 using replan::planners::PlannerSetup;
 using replan::planners::PlanningContext;
-using replan::planners::Random;
 using replan::planners::WorldChanges;
 
 namespace {

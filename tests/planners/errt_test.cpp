@@ -1,11 +1,11 @@
-#include "planners/errt.h"
+#include "planners/rrt/errt.h"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 
-#include "experiments/simulation.h"
-#include "geometry/map_collision_checker.h"
-#include "geometry/map_reader.h"
+#include "experiments/sim/simulation.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/maps/map_reader.h"
 #include "support/dynamic_office.h"
 #include "support/fixed_problem.h"
 #include "support/planner_harness.h"

@@ -1,22 +1,22 @@
-#include "planners/local_search_operators.h"
+#include "planners/multistage/local_search_operators.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
-#include "geometry/map_collision_checker.h"
-#include "geometry/map_reader.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/maps/map_reader.h"
 #include "support/exact_oracle.h"
 #include "support/segment_cases.h"
 
+using replan::Random;
 using replan::geometry::Box;
 using replan::geometry::CollisionChecker;
 using replan::geometry::make_collision_checker;
 using replan::geometry::Map;
 using replan::geometry::Obstacle;
 using replan::geometry::Point;
-using replan::planners::Random;
 using replan::planners::try_arc;
 using replan::planners::try_mutation;
 using replan::testing::ExactWorld;

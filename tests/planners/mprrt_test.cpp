@@ -1,4 +1,4 @@
-#include "planners/mprrt.h"
+#include "planners/mprrt/mprrt.h"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -9,14 +9,15 @@
 #include <set>
 #include <utility>
 
-#include "experiments/simulation.h"
-#include "geometry/map_collision_checker.h"
-#include "geometry/map_reader.h"
-#include "planners/forest.h"
+#include "experiments/sim/simulation.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/maps/map_reader.h"
+#include "planners/mprrt/forest.h"
 #include "support/dynamic_office.h"
 #include "support/planner_harness.h"
 #include "support/test_files.h"
 
+using replan::Random;
 using replan::geometry::Box;
 using replan::geometry::CollisionChecker;
 using replan::geometry::LookupCounter;
@@ -35,7 +36,6 @@ using replan::planners::Path;
 using replan::planners::PlannerDescription;
 using replan::planners::PlannerSetup;
 using replan::planners::PlanningContext;
-using replan::planners::Random;
 using replan::planners::RrtTree;
 using replan::planners::WorldChanges;
 

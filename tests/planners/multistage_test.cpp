@@ -1,16 +1,17 @@
-#include "planners/multistage.h"
+#include "planners/multistage/multistage.h"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 
-#include "experiments/simulation.h"
-#include "geometry/map_collision_checker.h"
-#include "geometry/map_reader.h"
-#include "planners/post_process.h"
+#include "experiments/sim/simulation.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/maps/map_reader.h"
+#include "planners/core/post_process.h"
 #include "support/dynamic_office.h"
 #include "support/planner_harness.h"
 #include "support/test_files.h"
 
+using replan::Random;
 using replan::geometry::Box;
 using replan::geometry::CollisionChecker;
 using replan::geometry::LookupCounter;
@@ -22,7 +23,6 @@ using replan::planners::ParameterValues;
 using replan::planners::Planner;
 using replan::planners::PlannerSetup;
 using replan::planners::PlanningContext;
-using replan::planners::Random;
 using replan::planners::WorldChanges;
 
 using replan::test_support::source;

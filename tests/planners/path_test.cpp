@@ -1,4 +1,4 @@
-#include "planners/path.h"
+#include "planners/core/path.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-#include "planners/post_process.h"
+#include "planners/core/post_process.h"
 
 #include <catch2/catch.hpp>
 

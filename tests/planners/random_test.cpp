@@ -1,10 +1,10 @@
-#include "planners/random.h"
+#include "geometry/base/random.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
 
-using replan::planners::Random;
+using replan::Random;
 
 TEST_CASE("xoshiro256** seeded by SplitMix64 gives the published sequence", "[random]") {
   // SplitMix64 from seed 0 gives 0xe220a8397b1dcdaf first (Vigna's reference

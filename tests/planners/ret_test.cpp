@@ -1,14 +1,15 @@
-#include "planners/ret.h"
+#include "planners/ret/ret.h"
 
 #include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 
-#include "experiments/simulation.h"
+#include "experiments/sim/simulation.h"
 #include "support/dynamic_office.h"
 #include "support/planner_harness.h"
 
+using replan::Random;
 using replan::geometry::Box;
 using replan::geometry::CollisionChecker;
 using replan::geometry::LookupCounter;
@@ -20,7 +21,6 @@ using replan::planners::Budget;
 using replan::planners::PlannerSetup;
 using replan::planners::PlanningContext;
 using replan::planners::PopulationSettings;
-using replan::planners::Random;
 using replan::planners::Ret;
 using replan::planners::ret_description;
 using replan::planners::SamplingBias;

@@ -1,13 +1,13 @@
-#include "planners/retraction_rrt.h"
+#include "planners/rrt/retraction_rrt.h"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 
-#include "experiments/simulation.h"
-#include "geometry/map_collision_checker.h"
-#include "geometry/map_reader.h"
-#include "planners/retraction.h"
-#include "planners/rrt.h"
+#include "experiments/sim/simulation.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/maps/map_reader.h"
+#include "planners/rrt/retraction.h"
+#include "planners/rrt/rrt.h"
 #include "support/dynamic_office.h"
 #include "support/fixed_problem.h"
 #include "support/planner_harness.h"

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "planners/planner_catalogue.h"
+#include "planners/catalogue/planner_catalogue.h"
 #include "support/planner_harness.h"
 
 TEST_CASE("RRT-Connect finds certified paths on both thesis maps", "[rrt-connect]") {

@@ -1,17 +1,17 @@
-#include "planners/rrt_epn.h"
+#include "planners/multistage/rrt_epn.h"
 
 #include <catch2/catch.hpp>
 
-#include "experiments/simulation.h"
+#include "experiments/sim/simulation.h"
 #include "support/dynamic_office.h"
 #include "support/planner_harness.h"
 
+using replan::Random;
 using replan::geometry::Box;
 using replan::geometry::CollisionChecker;
 using replan::planners::Budget;
 using replan::planners::PlannerSetup;
 using replan::planners::PlanningContext;
-using replan::planners::Random;
 using replan::planners::rrt_epn_description;
 using replan::planners::WorldChanges;
 

@@ -1,9 +1,9 @@
-#include "planners/rrt.h"
+#include "planners/rrt/rrt.h"
 
 #include <catch2/catch.hpp>
 
-#include "experiments/simulation.h"
-#include "planners/single_tree_rrt.h"
+#include "experiments/sim/simulation.h"
+#include "planners/rrt/single_tree_rrt.h"
 #include "support/dynamic_office.h"
 #include "support/fixed_problem.h"
 #include "support/planner_harness.h"

@@ -1,4 +1,4 @@
-#include "planners/rrt_tree.h"
+#include "planners/core/rrt_tree.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,10 +1,10 @@
-#include "planners/waypoint_cache.h"
+#include "planners/core/waypoint_cache.h"
 
 #include <catch2/catch.hpp>
 #include <set>
 
+using replan::Random;
 using replan::geometry::Point;
-using replan::planners::Random;
 using replan::planners::WaypointCache;
 
 TEST_CASE("the waypoint cache fills, then replaces at random", "[errt]") {

@@ -2,7 +2,7 @@
 // planner among moving obstacles.
 #pragma once
 
-#include "experiments/scenario.h"
+#include "experiments/scenario/scenario.h"
 
 namespace replan::testing {
 

@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "geometry/map.h"
+#include "geometry/maps/map.h"
 
 namespace replan::testing {
 

@@ -7,7 +7,7 @@ std::unique_ptr<planners::Planner> make_planner(const planners::PlannerDescripti
                                                 const planners::ParameterValues& overrides) {
   planners::PlannerSetup setup;
   setup.lookups = &lookups;
-  setup.random = planners::Random::stream({0xf1fed, seed});
+  setup.random = Random::stream({0xf1fed, seed});
   for (const auto& declaration : planner.parameters) setup.parameters[declaration.name] = declaration.default_value;
   for (const auto& [name, value] : overrides) setup.parameters[name] = value;
   return planner.make(std::move(setup));

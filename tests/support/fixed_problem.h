@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "planners/planner_catalogue.h"
+#include "planners/catalogue/planner_catalogue.h"
 
 namespace replan::testing {
 

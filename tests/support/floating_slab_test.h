@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <utility>
 
-#include "geometry/primitives.h"
+#include "geometry/exact/primitives.h"
 
 namespace replan::testing {
 

@@ -2,7 +2,7 @@
 // return, allocate without bound, or end their process. For the runner's guards.
 #pragma once
 
-#include "planners/planner_catalogue.h"
+#include "planners/catalogue/planner_catalogue.h"
 
 namespace replan::testing {
 

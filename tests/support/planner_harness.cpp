@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "geometry/map_collision_checker.h"
-#include "geometry/map_reader.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/maps/map_reader.h"
 #include "support/exact_oracle.h"
 
 namespace replan::testing {
@@ -18,7 +18,7 @@ HarnessResult plan_on_static_map(const planners::PlannerDescription& planner, co
     geometry::LookupCounter lookups;
     planners::PlannerSetup setup;
     setup.lookups = &lookups;
-    setup.random = planners::Random::stream({0x7e57, static_cast<std::uint64_t>(run)});
+    setup.random = Random::stream({0x7e57, static_cast<std::uint64_t>(run)});
     for (const auto& declaration : planner.parameters) setup.parameters[declaration.name] = declaration.default_value;
     for (const auto& [name, value] : overrides) setup.parameters[name] = value;
     const auto planning = planner.make(std::move(setup));

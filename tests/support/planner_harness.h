@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "planners/planner_catalogue.h"
+#include "planners/catalogue/planner_catalogue.h"
 
 namespace replan::testing {
 

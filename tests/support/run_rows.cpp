@@ -1,6 +1,6 @@
 #include "support/run_rows.h"
 
-#include "experiments/experiment_runs_file.h"
+#include "experiments/runner/experiment_runs_file.h"
 
 namespace replan::test_support {
 

@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "geometry/primitives.h"
+#include "geometry/exact/primitives.h"
 
 namespace replan::testing {
 

@@ -11,7 +11,7 @@
 #include <array>
 #include <optional>
 
-#include "geometry/swept_contact.h"
+#include "geometry/exact/swept_contact.h"
 
 namespace replan::testing {
 

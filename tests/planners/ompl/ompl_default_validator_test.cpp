@@ -5,10 +5,10 @@
 // never returns one that crosses.
 #include <catch2/catch.hpp>
 
-#include "geometry/map_collision_checker.h"
-#include "geometry/map_reader.h"
-#include "geometry/movingai_map_reader.h"
-#include "planners/planner_catalogue.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/maps/map_reader.h"
+#include "geometry/maps/movingai_map_reader.h"
+#include "planners/catalogue/planner_catalogue.h"
 #include "support/exact_oracle.h"
 #include "support/fixed_problem.h"
 

@@ -1,0 +1,215 @@
+#include "experiments/report/ompl_export.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "experiments/runner/experiment_manifest.h"
+#include "experiments/runner/experiment_runs_file.h"
+#include "geometry/base/parse_decimal.h"
+
+namespace replan::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+enum class Kind { real, integer, boolean, run_status };
+
+struct Column {
+  std::string ompl_name;  // as OMPL's log declares it; spaces become underscores in the database
+  std::string runs_column;
+  Kind kind;
+};
+
+const std::vector<Column>& columns() {
+  static const std::vector<Column> list{
+      {"time", "time_to_goal", Kind::real},
+      {"solved", "success", Kind::boolean},
+      {"solved without contact", "success_without_contact", Kind::boolean},
+      {"collision checks", "collision_checks", Kind::integer},
+      {"nearest neighbor lookups", "lookups", Kind::integer},
+      {"solution length", "path_length", Kind::real},
+      {"planning cpu time", "planning_cpu_seconds", Kind::real},
+      {"stalled time", "stalled_seconds", Kind::real},
+      {"first contact time", "first_contact_time", Kind::real},
+      {"min clearance", "min_clearance", Kind::real},
+      {"run", "run", Kind::integer},
+      {"restarts", "restarts", Kind::integer},
+      {"contacts", "contacts", Kind::integer},
+      {"ticks", "ticks", Kind::integer},
+      {"run status", "status", Kind::run_status},
+  };
+  return list;
+}
+
+constexpr std::string_view type_name(Kind kind) {
+  switch (kind) {
+    case Kind::real:
+      return "REAL";
+    case Kind::integer:
+      return "INTEGER";
+    case Kind::boolean:
+      return "BOOLEAN";
+    case Kind::run_status:
+      return "ENUM";
+  }
+  return "";
+}
+
+// The enum's values in order; OMPL stores a run's as its index.
+const std::vector<std::string_view>& run_statuses() {
+  static const std::vector<std::string_view> statuses{"ok", "error", "crashed", "timeout"};
+  return statuses;
+}
+
+std::string status_index(const std::string& status) {
+  if (status == status_ok) return "0";
+  if (status.starts_with(status_error_prefix)) return "1";
+  if (status.starts_with(status_crashed_prefix)) return "2";
+  return "3";
+}
+
+std::string ompl_value(const RunRow& row, const Column& column) {
+  if (column.kind == Kind::run_status) return status_index(row.value(column.runs_column));
+  const std::string& value = row.value(column.runs_column);
+  // A run that failed reached no goal, whatever else it left unmeasured.
+  if (column.kind != Kind::boolean) return value;
+  if (value.empty()) return row.ok() ? "" : "0";
+  return value == "true" ? "1" : "0";
+}
+
+// TOML text as a log's value: strings lose their quotes.
+std::string plain(const std::string& toml_text) {
+  if (toml_text.size() >= 2 && toml_text.front() == '"' && toml_text.back() == '"') {
+    return toml_text.substr(1, toml_text.size() - 2);
+  }
+  return toml_text;
+}
+
+bool is_number(const std::string& text) { return parse_finite_decimal(text).value.has_value(); }
+
+// Experiment properties become columns of OMPL's experiments table: SQL names.
+std::string column_name(const std::string& key) {
+  std::string name = "scenario_" + key;
+  std::replace_if(
+      name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+  return name;
+}
+
+struct ScenarioRuns {
+  std::map<std::string, std::vector<const RunRow*>> by_planner;
+};
+
+void write_log(std::ostream& out, const std::string& scenario, const ScenarioRuns& runs,
+               const std::optional<Manifest>& manifest) {
+  const ScenarioSettings* settings = nullptr;
+  const ManifestInvocation* first = nullptr;
+  const ManifestInvocation* last = nullptr;
+  if (manifest) {
+    if (const auto found = manifest->scenarios.find(scenario); found != manifest->scenarios.end()) {
+      settings = &found->second;
+    }
+    if (!manifest->invocations.empty()) {
+      first = &manifest->invocations.front();
+      last = &manifest->invocations.back();
+    }
+  }
+  const auto setting = [settings](const std::string& key) -> std::string {
+    if (!settings) return "";
+    const auto found = settings->keys.find(key);
+    return found == settings->keys.end() ? "" : plain(found->second);
+  };
+  const std::string machine = last ? last->machine : "";
+  const std::size_t host_start = machine.find(' ');
+  const std::string host = host_start == std::string::npos
+                               ? "unknown"
+                               : machine.substr(host_start + 1, machine.find(' ', host_start + 1) - host_start - 1);
+
+  out << "replan version " << (last && !last->version.empty() ? last->version : "unknown") << '\n';
+  out << "Experiment " << scenario << '\n';
+  out << (settings ? settings->keys.size() : 0) << " experiment properties\n";
+  if (settings) {
+    for (const auto& [key, value] : settings->keys) {
+      const std::string text = plain(value);
+      out << column_name(key) << ' ' << (is_number(text) ? "REAL" : "TEXT") << " = " << text << '\n';
+    }
+  }
+  out << "Running on " << host << '\n';
+  out << "Starting at " << (first ? first->started : "unknown") << '\n';
+  out << "<<<|\n";
+  if (settings) {
+    for (const auto& [key, value] : settings->keys) out << key << " = " << value << '\n';
+  } else {
+    out << "(the folder has no manifest.toml)\n";
+  }
+  out << "|>>>\n<<<|\n" << (machine.empty() ? "unknown" : machine) << "\n|>>>\n";
+  const std::string seed = setting("seed");
+  out << (seed.empty() ? "0" : seed) << " is the random seed\n";
+  const std::string cutoff = setting("cutoff_seconds");
+  out << (cutoff.empty() ? "0" : cutoff) << " seconds per run\n";
+  out << "0 MB per run\n";
+  std::size_t most_runs = 0;
+  double cpu_seconds = 0;
+  for (const auto& [planner, rows] : runs.by_planner) {
+    most_runs = std::max(most_runs, rows.size());
+    for (const RunRow* row : rows) {
+      if (const auto cpu = parse_finite_decimal(row->value("planning_cpu_seconds")).value) cpu_seconds += *cpu;
+    }
+  }
+  out << most_runs << " runs per planner\n";
+  out << cpu_seconds << " seconds spent to collect the data\n";
+  out << "1 enum types\nrun_status";
+  for (const std::string_view status : run_statuses()) out << '|' << status;
+  out << '\n';
+  out << runs.by_planner.size() << " planners\n";
+  for (const auto& [planner, rows] : runs.by_planner) {
+    out << planner << '\n';
+    const std::map<std::string, std::string>* parameters = nullptr;
+    if (settings) {
+      if (const auto found = settings->planners.find(planner); found != settings->planners.end()) {
+        parameters = &found->second;
+      }
+    }
+    out << (parameters ? parameters->size() : 0) << " common properties\n";
+    if (parameters) {
+      for (const auto& [name, value] : *parameters) out << name << " = " << plain(value) << '\n';
+    }
+    out << columns().size() << " properties for each run\n";
+    for (const Column& column : columns()) out << column.ompl_name << ' ' << type_name(column.kind) << '\n';
+    out << rows.size() << " runs\n";
+    for (const RunRow* row : rows) {
+      for (const Column& column : columns()) out << ompl_value(*row, column) << "; ";
+      out << '\n';
+    }
+    out << ".\n";
+  }
+}
+
+}  // namespace
+
+std::vector<fs::path> export_ompl_logs(const fs::path& folder, const fs::path& out) {
+  const std::vector<RunRow> rows = read_runs_file(folder / "runs.csv");
+  const std::optional<Manifest> manifest = read_manifest(folder);
+  std::map<std::string, ScenarioRuns> scenarios;
+  for (const RunRow& row : rows) scenarios[row.value("scenario")].by_planner[row.value("planner")].push_back(&row);
+  const fs::path target = out.empty() ? folder / "ompl" : out;
+  fs::create_directories(target);
+  std::vector<fs::path> written;
+  for (const auto& [scenario, runs] : scenarios) {
+    const fs::path file = target / (scenario + ".log");
+    std::ofstream log(file);
+    if (!log) throw std::runtime_error(file.string() + ": cannot be written");
+    write_log(log, scenario, runs, manifest);
+    if (!log) throw std::runtime_error(file.string() + ": writing failed");
+    written.push_back(file);
+  }
+  return written;
+}
+
+}  // namespace replan::experiments

@@ -1,0 +1,75 @@
+#include "experiments/report/reproduction.h"
+
+#include <chrono>
+
+#include "experiments/report/external_program.h"
+#include "experiments/report/figures.h"
+#include "experiments/report/paper.h"
+#include "experiments/report/report.h"
+#include "experiments/runner/experiment.h"
+
+namespace replan::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string elapsed_since(std::chrono::steady_clock::time_point start) {
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return std::to_string(static_cast<long long>(seconds + 0.5)) + " s";
+}
+
+}  // namespace
+
+std::vector<fs::path> reproduction_files(const ReproduceOptions& options) {
+  if (!options.experiments.empty()) return options.experiments;
+  const fs::path& folder = options.experiment_folder;
+  if (options.quick) return {folder / "quick.toml", folder / "quick-sweep.toml"};
+  return {folder / "thesis-dynamic.toml", folder / "thesis-partial.toml", folder / "thesis-unknown.toml",
+          folder / "thesis-sweep.toml"};
+}
+
+fs::path reproduction_folder(const ReproduceOptions& options) {
+  if (options.out) return *options.out;
+  return fs::path("results") / (options.quick ? "quick" : "full");
+}
+
+void reproduce(const ReproduceOptions& options, std::ostream& out, std::ostream& log, ProgressLine::Style style) {
+  require_program("gnuplot", "gnuplot-nox");
+  require_program("pdflatex", "texlive-latex-recommended");
+  const fs::path folder = reproduction_folder(options);
+  const auto start = std::chrono::steady_clock::now();
+
+  ExperimentOptions experiment;
+  experiment.files = reproduction_files(options);
+  experiment.out = folder;
+  experiment.jobs = options.jobs;
+  experiment.guards = options.guards;
+  const ExperimentOutcome outcome = run_experiment(experiment, log, style);
+  log << "replan: experiments done in " << elapsed_since(start) << '\n';
+
+  ReportOptions report;
+  report.folder = folder;
+  report.thesis_reference = options.thesis_reference;
+  write_report(report);
+
+  FigureOptions figures;
+  figures.folder = folder;
+  figures.plots = options.plots;
+  figures.thesis_reference = options.thesis_reference;
+  const FigureList drawn = write_figures(figures);
+
+  const fs::path pdf = build_paper({folder, options.paper});
+
+  out << "runs        " << (folder / "runs.csv").string() << " (" << outcome.planned << " runs: " << outcome.skipped
+      << " from before, " << outcome.done << " made now, of which " << outcome.failures << " failed)\n"
+      << "manifest    " << (folder / "manifest.toml").string() << '\n'
+      << "summary     " << (folder / "summary.md").string() << " and summary.csv\n"
+      << "tables      " << (folder / "tables").string() << "/SCENARIO.tex, rankings in "
+      << (folder / "rankings.tex").string() << '\n'
+      << "figures     " << (folder / "figures").string() << "/: " << drawn.sweeps.size() << " sweep figures, "
+      << drawn.box_plots.size() << " box plots (.svg and .pdf)\n"
+      << "paper       " << pdf.string() << '\n'
+      << "wall time   " << elapsed_since(start) << '\n';
+}
+
+}  // namespace replan::experiments

@@ -1,0 +1,44 @@
+// `replan reproduce [--quick]`: thesis chapter 4 regenerated from scratch in one command.
+// It runs the experiments (resuming what the output folder holds), then writes the report,
+// the figures and the paper, and says where each is:
+//   quick  data/experiments/quick.toml and quick-sweep.toml: every setting and the sweep,
+//          10 runs per planner (default folder results/quick)
+//   full   data/experiments/thesis-*.toml: 100 runs per planner, as the thesis
+//          (default folder results/full)
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <vector>
+
+#include "experiments/runner/experiment_progress.h"
+#include "experiments/runner/experiment_runner.h"
+
+namespace replan::experiments {
+
+struct ReproduceOptions {
+  bool quick = false;
+  std::optional<std::filesystem::path> out;  // default: results/quick or results/full
+  std::size_t jobs = 0;                      // 0: one per hardware thread
+  // Other experiment files instead of the thesis's (a researcher's own, or a test's).
+  std::vector<std::filesystem::path> experiments;
+  RunGuards guards;
+  // Where the bundled pieces live: data/experiments/, data/reference/, experiments/report/plots/, paper/.
+  std::filesystem::path experiment_folder;
+  std::filesystem::path thesis_reference;
+  std::filesystem::path plots;
+  std::filesystem::path paper;
+};
+
+// The experiment files a reproduction runs.
+std::vector<std::filesystem::path> reproduction_files(const ReproduceOptions& options);
+std::filesystem::path reproduction_folder(const ReproduceOptions& options);
+
+// Checks that gnuplot and pdflatex are installed before any run starts; throws as
+// run_experiment, write_report, write_figures and build_paper do. Progress goes to `log`,
+// the places of the results to `out`.
+void reproduce(const ReproduceOptions& options, std::ostream& out, std::ostream& log, ProgressLine::Style style);
+
+}  // namespace replan::experiments

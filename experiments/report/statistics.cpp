@@ -1,0 +1,97 @@
+#include "experiments/report/statistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <vector>
+
+#include "geometry/base/random.h"
+
+namespace replan::experiments {
+namespace {
+
+// The q-quantile of sorted values, interpolated linearly between order statistics
+// (Hyndman and Fan's type 7, the default of R and NumPy).
+double quantile_of_sorted(const std::vector<double>& sorted, double q) {
+  const double position = q * static_cast<double>(sorted.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  const double fraction = position - static_cast<double>(below);
+  return sorted[below] + fraction * (sorted[above] - sorted[below]);
+}
+
+}  // namespace
+
+std::optional<double> mean(std::span<const double> values) {
+  if (values.empty()) return std::nullopt;
+  return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+}
+
+std::optional<double> sample_std(std::span<const double> values) {
+  if (values.size() < 2) return std::nullopt;
+  const double average = *mean(values);
+  double squares = 0;
+  for (const double value : values) squares += (value - average) * (value - average);
+  return std::sqrt(squares / static_cast<double>(values.size() - 1));
+}
+
+std::optional<double> median(std::span<const double> values) {
+  if (values.empty()) return std::nullopt;
+  std::vector<double> sorted(values.begin(), values.end());
+  std::ranges::sort(sorted);
+  return quantile_of_sorted(sorted, 0.5);
+}
+
+std::optional<ConfidenceInterval> bootstrap_mean_interval(std::span<const double> values,
+                                                          const BootstrapSettings& settings) {
+  if (values.empty()) return std::nullopt;
+  if (settings.resamples < 1 || !(settings.confidence > 0 && settings.confidence < 1)) {
+    throw std::invalid_argument("bootstrap needs at least one resample and a confidence in (0, 1)");
+  }
+  Random random(settings.seed);
+  std::vector<double> means;
+  means.reserve(static_cast<std::size_t>(settings.resamples));
+  for (int resample = 0; resample < settings.resamples; ++resample) {
+    double sum = 0;
+    for (std::size_t i = 0; i < values.size(); ++i) sum += values[random.below(values.size())];
+    means.push_back(sum / static_cast<double>(values.size()));
+  }
+  std::ranges::sort(means);
+  const double tail = (1 - settings.confidence) / 2;
+  return ConfidenceInterval{quantile_of_sorted(means, tail), quantile_of_sorted(means, 1 - tail)};
+}
+
+std::optional<WilcoxonResult> wilcoxon_signed_rank(std::span<const double> first, std::span<const double> second) {
+  if (first.size() != second.size()) throw std::invalid_argument("the Wilcoxon signed-rank test needs paired samples");
+  WilcoxonResult result;
+  result.pairs = first.size();
+  std::vector<double> differences;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    if (first[i] != second[i]) differences.push_back(first[i] - second[i]);
+  }
+  result.nonzero = differences.size();
+  if (differences.empty()) return std::nullopt;
+  std::ranges::sort(differences, {}, [](double d) { return std::abs(d); });
+  // Ranks 1..n by absolute difference; a run of ties shares the mean of its ranks.
+  double tie_correction = 0;
+  for (std::size_t begin = 0; begin < differences.size();) {
+    std::size_t end = begin + 1;
+    while (end < differences.size() && std::abs(differences[end]) == std::abs(differences[begin])) ++end;
+    const double shared_rank = static_cast<double>(begin + 1 + end) / 2;
+    for (std::size_t i = begin; i < end; ++i) {
+      if (differences[i] > 0) result.w_plus += shared_rank;
+    }
+    const auto ties = static_cast<double>(end - begin);
+    tie_correction += ties * ties * ties - ties;
+    begin = end;
+  }
+  const auto n = static_cast<double>(differences.size());
+  const double expected = n * (n + 1) / 4;
+  const double variance = n * (n + 1) * (2 * n + 1) / 24 - tie_correction / 48;
+  result.z = (result.w_plus - expected) / std::sqrt(variance);
+  result.p_two_sided = std::erfc(std::abs(result.z) / std::sqrt(2.0));
+  return result;
+}
+
+}  // namespace replan::experiments

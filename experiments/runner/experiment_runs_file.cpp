@@ -1,0 +1,218 @@
+#include "experiments/runner/experiment_runs_file.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+#include <utility>
+
+#include "geometry/base/csv.h"
+
+namespace replan::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The runs of an experiment killed a moment ago die with it, but each holds the lock
+// until the kernel has closed its descriptors: a rerun waits that long before it calls
+// the file taken.
+bool lock_within(int descriptor, std::chrono::milliseconds patience) {
+  const auto deadline = std::chrono::steady_clock::now() + patience;
+  while (::flock(descriptor, LOCK_EX | LOCK_NB) != 0) {
+    if (errno != EWOULDBLOCK || std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+// run_record_columns() begins with the key and the seed.
+constexpr std::size_t scenario_column = 0;
+constexpr std::size_t planner_column = 1;
+constexpr std::size_t run_column = 2;
+constexpr std::size_t seed_column = 3;
+
+[[noreturn]] void fail(const fs::path& file, std::size_t line, const std::string& problem) {
+  throw std::runtime_error(file.string() + ":" + std::to_string(line) + ": " + problem);
+}
+
+std::string system_problem(const std::string& what) { return what + ": " + std::strerror(errno); }
+
+std::optional<int> parse_run(const std::string& text) {
+  int run = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), run);
+  if (error != std::errc() || end != text.data() + text.size() || run < 0) return std::nullopt;
+  return run;
+}
+
+bool is_failure(std::string_view status) {
+  return status.starts_with(status_error_prefix) || status.starts_with(status_crashed_prefix) ||
+         status.starts_with(status_timeout_prefix);
+}
+
+// The rows of the complete lines of a runs.csv (every line ended by '\n').
+std::vector<RunRow> parse_rows(std::string_view text, const fs::path& file) {
+  std::vector<RunRow> rows;
+  std::set<RunKey> keys;
+  std::size_t line_number = 0;
+  while (!text.empty()) {
+    const std::size_t end = text.find('\n');
+    std::string_view line = text.substr(0, end);
+    text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+    ++line_number;
+    if (line.ends_with('\r')) line.remove_suffix(1);
+    std::optional<std::vector<std::string>> fields = split_csv_line(line);
+    if (!fields) fail(file, line_number, "malformed CSV (an unclosed quote or text after a closing quote)");
+    if (line_number == 1) {
+      if (*fields != runs_file_columns()) {
+        fail(file, 1, "the columns are not those of this replan's runs.csv; write to another folder");
+      }
+      continue;
+    }
+    if (fields->size() != runs_file_columns().size()) {
+      fail(file, line_number,
+           "has " + std::to_string(fields->size()) + " fields, not " + std::to_string(runs_file_columns().size()));
+    }
+    if (!parse_run((*fields)[run_column])) fail(file, line_number, "run is not a run index");
+    if (const std::string& status = fields->back(); status != status_ok && !is_failure(status)) {
+      fail(file, line_number, "status is '" + status + "', neither ok nor an error, a crash or a timeout");
+    }
+    RunRow row{std::move(*fields)};
+    if (!keys.insert(row.key()).second) {
+      fail(file, line_number,
+           "repeats run " + row.values[run_column] + " of " + row.values[planner_column] + " in " +
+               row.values[scenario_column]);
+    }
+    rows.push_back(std::move(row));
+  }
+  if (line_number == 0) fail(file, 1, "is empty: no header");
+  return rows;
+}
+
+std::string header_line() { return csv_line(runs_file_columns()); }
+
+}  // namespace
+
+const std::vector<std::string>& runs_file_columns() {
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> names = run_record_columns();
+    names.emplace_back("status");
+    return names;
+  }();
+  return columns;
+}
+
+std::size_t runs_file_column(std::string_view name) {
+  const auto& columns = runs_file_columns();
+  const auto found = std::ranges::find(columns, name);
+  if (found == columns.end()) throw std::invalid_argument("runs.csv has no column '" + std::string(name) + "'");
+  return static_cast<std::size_t>(found - columns.begin());
+}
+
+RunKey RunRow::key() const {
+  return {values[scenario_column], values[planner_column], parse_run(values[run_column]).value_or(-1)};
+}
+
+RunRow ok_row(const RunRecord& record) {
+  RunRow row{run_record_values(record)};
+  row.values.emplace_back(status_ok);
+  return row;
+}
+
+RunRow failed_row(const RunKey& key, std::uint64_t seed, std::string status) {
+  RunRow row{std::vector<std::string>(runs_file_columns().size())};
+  row.values[scenario_column] = key.scenario;
+  row.values[planner_column] = key.planner;
+  row.values[run_column] = std::to_string(key.run);
+  row.values[seed_column] = std::to_string(seed);
+  row.values.back() = std::move(status);
+  return row;
+}
+
+RunRow error_row(const RunKey& key, std::uint64_t seed, std::string_view message) {
+  return failed_row(key, seed, std::string(status_error_prefix) + std::string(message));
+}
+
+std::vector<RunRow> read_runs_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot be read");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (!text.empty() && !text.ends_with('\n')) {
+    fail(file, static_cast<std::size_t>(std::ranges::count(text, '\n')) + 1,
+         "ends in a partial row (an experiment was stopped); rerun it to complete the file");
+  }
+  return parse_rows(text, file);
+}
+
+void write_runs_file(const fs::path& file, const std::vector<RunRow>& rows) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << header_line();
+  for (const RunRow& row : rows) out << csv_line(row.values);
+  if (!out.flush()) throw std::runtime_error(file.string() + ": cannot be written");
+}
+
+RunsFileWriter::RunsFileWriter(const fs::path& file, Existing existing) : file_(file) {
+  descriptor_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (descriptor_ < 0) throw std::runtime_error(system_problem(file.string() + ": cannot be opened"));
+  try {
+    if (!lock_within(descriptor_, std::chrono::seconds(1))) {
+      throw std::runtime_error(file.string() + ": in use by another replan experiment");
+    }
+    std::string text;
+    char buffer[1 << 16];
+    for (off_t offset = 0;;) {
+      const ssize_t count = ::pread(descriptor_, buffer, sizeof buffer, offset);
+      if (count < 0) throw std::runtime_error(system_problem(file.string() + ": cannot be read"));
+      if (count == 0) break;
+      text.append(buffer, static_cast<std::size_t>(count));
+      offset += count;
+    }
+    // A run killed mid-write leaves a line without its end: drop it, the run reruns.
+    std::size_t complete = 0;
+    if (const std::size_t last_end = text.rfind('\n'); existing == Existing::keep && last_end != std::string::npos) {
+      complete = last_end + 1;
+    }
+    if (complete < text.size() && ::ftruncate(descriptor_, static_cast<off_t>(complete)) != 0) {
+      throw std::runtime_error(system_problem(file.string() + ": cannot be truncated"));
+    }
+    text.resize(complete);
+    if (text.empty()) {
+      write_all(header_line());
+    } else {
+      for (const RunRow& row : parse_rows(text, file)) recorded_.insert(row.key());
+    }
+  } catch (...) {
+    ::close(descriptor_);
+    throw;
+  }
+}
+
+RunsFileWriter::~RunsFileWriter() { ::close(descriptor_); }
+
+void RunsFileWriter::append(const RunRow& row) {
+  const std::string line = csv_line(row.values);
+  const std::lock_guard lock(mutex_);
+  write_all(line);
+}
+
+void RunsFileWriter::write_all(std::string_view text) {
+  while (!text.empty()) {
+    const ssize_t written = ::write(descriptor_, text.data(), text.size());
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(system_problem(file_.string() + ": cannot be written"));
+    }
+    text.remove_prefix(static_cast<std::size_t>(written));
+  }
+}
+
+}  // namespace replan::experiments

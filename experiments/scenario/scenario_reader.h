@@ -1,0 +1,31 @@
+// Reads scenario files (TOML). Every key is optional and listed, with its default and
+// meaning, by scenario_keys.h (`replan show-defaults` prints them as a file):
+//
+//   name = "dynamic-map1"                # default: the file's name without .toml
+//   map = "../maps/office.rmap"          # files are relative to the scenario file
+//   environment = "dynamic"
+//   robot_speed = 150                    # and the other top-level keys
+//   [moving]                             # the moving obstacles
+//   count = 30
+//   positions = "../maps/office-dynamic.moving.txt"
+//   [planners.NAME]                      # a planner's parameters, kept with their lines
+//   parameter = 0.4                      # for the planner catalogue to check
+//   [sweep]                              # one scenario per value, named NAME-VALUE
+//   key = "moving.count"
+//   values = [10, 20, 30, 40, 50]
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "experiments/scenario/scenario.h"
+
+namespace replan::experiments {
+
+// One scenario, or one per value of a [sweep]. File names in the scenarios are resolved
+// against the scenario file's folder and are checked to exist. Throws ScenarioError naming
+// the file and line of the first problem: bad TOML, an unknown key, a value of the wrong
+// type or out of range, a missing file, keys that contradict each other.
+std::vector<Scenario> read_scenarios(const std::filesystem::path& file);
+
+}  // namespace replan::experiments

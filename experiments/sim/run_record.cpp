@@ -1,0 +1,82 @@
+#include "experiments/sim/run_record.h"
+
+#include "geometry/base/number_text.h"
+
+namespace replan::experiments {
+namespace {
+
+std::string optional_number(const std::optional<double>& value) { return value ? number_text(*value) : std::string(); }
+
+std::string boolean(bool value) { return value ? "true" : "false"; }
+
+bool is_text_column(std::size_t column) { return column < 2; }
+
+std::string json_string(const std::string& text) {
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
+  }
+  return quoted + '"';
+}
+
+}  // namespace
+
+const std::vector<std::string>& run_record_columns() {
+  static const std::vector<std::string> columns{"scenario",
+                                                "planner",
+                                                "run",
+                                                "seed",
+                                                "success",
+                                                "success_without_contact",
+                                                "time_to_goal",
+                                                "collision_checks",
+                                                "lookups",
+                                                "path_length",
+                                                "planning_cpu_seconds",
+                                                "stalled_seconds",
+                                                "restarts",
+                                                "contacts",
+                                                "first_contact_time",
+                                                "min_clearance",
+                                                "ticks"};
+  return columns;
+}
+
+std::vector<std::string> run_record_values(const RunRecord& record) {
+  return {record.scenario,
+          record.planner,
+          std::to_string(record.run),
+          std::to_string(record.seed),
+          boolean(record.success),
+          boolean(record.success_without_contact),
+          optional_number(record.time_to_goal),
+          std::to_string(record.collision_checks),
+          std::to_string(record.lookups),
+          number_text(record.path_length),
+          number_text(record.planning_cpu_seconds),
+          number_text(record.stalled_seconds),
+          std::to_string(record.restarts),
+          std::to_string(record.contacts),
+          optional_number(record.first_contact_time),
+          optional_number(record.min_clearance),
+          std::to_string(record.ticks)};
+}
+
+void write_json(const RunRecord& record, std::ostream& out) {
+  const auto& columns = run_record_columns();
+  const auto values = run_record_values(record);
+  out << '{';
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i > 0) out << ", ";
+    out << json_string(columns[i]) << ": ";
+    if (is_text_column(i)) {
+      out << json_string(values[i]);
+    } else {
+      out << (values[i].empty() ? "null" : values[i]);
+    }
+  }
+  out << "}\n";
+}
+
+}  // namespace replan::experiments

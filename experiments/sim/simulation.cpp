@@ -1,0 +1,186 @@
+#include "experiments/sim/simulation.h"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+
+#include "experiments/scenario/moving_positions_reader.h"
+#include "experiments/scenario/planner_parameters.h"
+#include "experiments/scenario/scenario_error.h"
+#include "experiments/sim/moving_obstacle_starts.h"
+#include "experiments/sim/tick_trace.h"
+#include "experiments/sim/world.h"
+#include "geometry/base/number_text.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/maps/map_reader.h"
+
+namespace replan::experiments {
+namespace {
+
+// Tags that keep the streams of one run apart.
+constexpr std::uint64_t world_stream = 1;
+constexpr std::uint64_t planner_stream = 2;
+
+double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+geometry::Map load_true_map(const Scenario& scenario) {
+  if (scenario.map.empty()) throw ScenarioError(scenario.source.string(), 0, "names no map (the key 'map')");
+  geometry::MapReadOptions options;
+  options.robot_half_size = scenario.robot_half_size;
+  geometry::Map map = geometry::read_map(scenario.map, options);
+  if (!map.start || !map.goal) {
+    throw ScenarioError(scenario.source.string(), 0, "map " + scenario.map.string() + " gives no start or goal");
+  }
+  if (scenario.environment == Environment::unknown) {
+    for (geometry::Obstacle& obstacle : map.obstacles) obstacle.kind = geometry::ObstacleKind::hidden;
+  }
+  const auto true_world = geometry::make_collision_checker(map, geometry::HiddenObstacles::included);
+  if (!true_world.is_free(*map.start)) {
+    throw ScenarioError(scenario.source.string(), 0,
+                        "the start (" + number_text(map.start->x) + ", " + number_text(map.start->y) +
+                            ") puts the robot in collision in " + scenario.map.string() +
+                            ": inside or touching an obstacle, or outside the bounds");
+  }
+  return map;
+}
+
+std::vector<Square> moving_starts(const Scenario& scenario, const geometry::Map& map, Random& random) {
+  if (scenario.moving.count == 0) return {};
+  std::vector<Square> given;
+  if (scenario.moving.positions) {
+    for (const auto& position : read_moving_positions(*scenario.moving.positions)) {
+      given.push_back({position.centre, position.half_size});
+    }
+  }
+  StartPlacement placement;
+  placement.count = static_cast<std::size_t>(scenario.moving.count);
+  placement.half_size = scenario.moving.half_size;
+  placement.robot = {*map.start, map.robot_half_size};
+  // Half a second of the fastest obstacle's travel: no run starts with a
+  // collision forced.
+  placement.robot_clearance = 0.5 * scenario.moving.max_speed_fraction * scenario.robot_speed;
+  return complete_starts(map, std::move(given), placement, random);
+}
+
+// FNV-1a: std::hash differs between standard libraries, and streams must not.
+std::uint64_t name_key(std::string_view name) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (const char c : name) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
+  return hash;
+}
+
+}  // namespace
+
+RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescription& planner, int run,
+                       const RunOutputs& outputs) {
+  const planners::ParameterValues parameters = resolve_planner_parameters(scenario, planner);
+  geometry::Map map = load_true_map(scenario);
+  const auto run_key = static_cast<std::uint64_t>(run);
+  Random world_random = Random::stream({scenario.seed, run_key, world_stream});
+  std::vector<Square> starts = moving_starts(scenario, map, world_random);
+  World world(scenario, map, std::move(starts), world_random);
+
+  geometry::LookupCounter lookups;
+  planners::PlannerSetup setup;
+  setup.nearest_neighbors = scenario.nearest_neighbors;
+  setup.lookups = &lookups;
+  setup.random = Random::stream({scenario.seed, run_key, planner_stream, name_key(planner.name)});
+  setup.parameters = parameters;
+  const std::unique_ptr<planners::Planner> planning = planner.make(std::move(setup));
+
+  RunRecord record;
+  record.scenario = scenario.name;
+  record.planner = planner.name;
+  record.run = run;
+  record.seed = scenario.seed;
+
+  const geometry::Point goal = *map.goal;
+  const double step = scenario.robot_speed * scenario.tick_seconds;
+  const auto wall_budget = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(scenario.wall_seconds_per_tick));
+  std::uint64_t ticks_stalled_by_overrun = 0;
+  std::vector<geometry::Point> robot_path{world.robot()};
+  std::vector<std::vector<geometry::Point>> trails(world.moving_count());
+  const auto record_trails = [&] {
+    if (!outputs.picture) return;
+    for (std::size_t i = 0; i < world.moving_count(); ++i) trails[i].push_back(world.moving_centre(i));
+  };
+  record_trails();
+  if (outputs.trace) {
+    write_trace_header(world, *outputs.trace);
+    write_trace_row(world, 0, false, *outputs.trace);
+  }
+
+  while (world.robot() != goal && world.now() < scenario.cutoff_seconds) {
+    bool moved = false;
+    std::vector<geometry::Point> driven{world.robot()};
+    if (ticks_stalled_by_overrun > 0) {
+      // Real-time mode: the robot waits for the plan that overran while the
+      // world moves on.
+      --ticks_stalled_by_overrun;
+    } else {
+      const planners::PlanningContext context{world.robot(), goal, world.known(), world.changes(), world.now()};
+      const double cpu_before = thread_cpu_seconds();
+      const auto wall_before = std::chrono::steady_clock::now();
+      const planners::Budget budget = scenario.clock == ClockMode::work
+                                          ? planners::Budget::of_work(scenario.work_per_tick, world.known(), lookups)
+                                          : planners::Budget::of_wall_clock(wall_budget);
+      planning->plan(context, budget);
+      record.planning_cpu_seconds += thread_cpu_seconds() - cpu_before;
+      world.forget_changes();
+      if (scenario.clock == ClockMode::wall_clock) {
+        const double overrun = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_before).count() /
+                               scenario.tick_seconds;
+        ticks_stalled_by_overrun = static_cast<std::uint64_t>(overrun);
+      }
+      if (ticks_stalled_by_overrun == 0 && planning->may_advance()) {
+        driven = planning->advance_robot(step);
+        moved = driven.back() != world.robot();
+      }
+    }
+    const RobotMotion motion = drive(driven, step);
+    for (const RobotMotion::Piece& piece : motion.pieces()) {
+      record.path_length += planners::distance(piece.motion.source, piece.motion.target);
+    }
+    world.advance(motion);
+    ++record.ticks;
+    if (!moved && world.robot() != goal) record.stalled_seconds += scenario.tick_seconds;
+    robot_path.push_back(world.robot());
+    record_trails();
+    if (outputs.trace) write_trace_row(world, record.ticks, moved, *outputs.trace);
+  }
+
+  record.success = world.robot() == goal;
+  if (record.success) record.time_to_goal = world.now();
+  record.contacts = world.contacts().size();
+  if (!world.contacts().empty()) record.first_contact_time = world.contacts().front().time;
+  record.success_without_contact = record.success && world.contacts().empty();
+  record.collision_checks = world.known().collision_checks();
+  record.lookups = lookups.lookups;
+  record.restarts = planning->restarts();
+  if (std::isfinite(world.min_clearance())) record.min_clearance = world.min_clearance();
+
+  if (outputs.picture && outputs.map) {
+    *outputs.map = world.map();
+    RunPicture& picture = *outputs.picture;
+    picture.title = planner.name + " on " + scenario.name + ", run " + std::to_string(run);
+    picture.map = outputs.map;
+    picture.revealed = world.revealed();
+    picture.robot_half_size = world.map().robot_half_size;
+    picture.start = *world.map().start;
+    picture.goal = goal;
+    picture.robot_path = std::move(robot_path);
+    picture.moving_half_size = world.moving_half_size();
+    picture.moving_trails = std::move(trails);
+    picture.final_plan = planning->path().waypoints();
+    planning->append_tree_edges(picture.tree_edges);
+    for (const ContactEvent& contact : world.contacts()) picture.contacts.push_back(contact.robot);
+  }
+  return record;
+}
+
+}  // namespace replan::experiments

@@ -1,0 +1,145 @@
+// Brute force: a query examines every point. It is the baseline the trees are measured
+// against and the fastest index for a few hundred points. Its scanning kernel,
+// PointColumns, also serves the logarithmic method's leaf buckets and newest points.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "geometry/nearest/nearest_neighbors.h"
+
+namespace replan::geometry {
+
+// The best item a nearest search has met so far: least squared distance, then least id.
+struct NearestCandidate {
+  double squared_distance = std::numeric_limits<double>::infinity();
+  std::size_t id = 0;
+  bool found = false;
+
+  void offer(double candidate_squared_distance, std::size_t candidate_id) {
+    if (candidate_squared_distance < squared_distance ||
+        (candidate_squared_distance == squared_distance && (!found || candidate_id < id))) {
+      squared_distance = candidate_squared_distance;
+      id = candidate_id;
+      found = true;
+    }
+  }
+};
+
+// Points stored as parallel columns (structure of arrays) so the distance loop
+// vectorises. A point with NaN coordinates is a tombstone: its squared distance is NaN,
+// which fails every comparison, so it is never nearest nor within any radius.
+class PointColumns {
+ public:
+  std::size_t size() const { return ids_.size(); }
+  std::size_t id(std::size_t slot) const { return ids_[slot]; }
+  Point point(std::size_t slot) const { return {xs_[slot], ys_[slot]}; }
+  bool is_tombstone(std::size_t slot) const { return std::isnan(xs_[slot]); }
+
+  void reserve(std::size_t count) {
+    xs_.reserve(count);
+    ys_.reserve(count);
+    ids_.reserve(count);
+  }
+  void push_back(std::size_t id, Point point) {
+    xs_.push_back(point.x);
+    ys_.push_back(point.y);
+    ids_.push_back(id);
+  }
+  // Moves the last point into `slot`; whoever maps ids to slots must follow it.
+  void swap_remove(std::size_t slot) {
+    xs_[slot] = xs_.back();
+    ys_[slot] = ys_.back();
+    ids_[slot] = ids_.back();
+    xs_.pop_back();
+    ys_.pop_back();
+    ids_.pop_back();
+  }
+  void make_tombstone(std::size_t slot) {
+    xs_[slot] = std::numeric_limits<double>::quiet_NaN();
+    ys_[slot] = std::numeric_limits<double>::quiet_NaN();
+  }
+  void clear() {
+    xs_.clear();
+    ys_.clear();
+    ids_.clear();
+  }
+
+  // Offers the points in slots [begin, end) to `best`.
+  void scan_nearest(std::size_t begin, std::size_t end, Point query, NearestCandidate& best) const;
+  // Appends the ids of the points in slots [begin, end) at squared distance <= bound.
+  void scan_within(std::size_t begin, std::size_t end, Point query, double squared_bound,
+                   std::vector<std::size_t>& out) const;
+
+ private:
+  // Most blocks hold nothing as close as the bound; a branch-free pass the compiler
+  // vectorises tells so, and only the other blocks are scanned point by point.
+  static constexpr std::size_t block_size = 64;
+
+  bool any_within(std::size_t begin, std::size_t end, Point query, double squared_bound) const {
+    const double* xs = xs_.data();
+    const double* ys = ys_.data();
+    double found = 0;  // a double flag keeps the loop in one type, which lets it vectorise
+    for (std::size_t slot = begin; slot < end; ++slot) {
+      const double dx = xs[slot] - query.x;
+      const double dy = ys[slot] - query.y;
+      found = dx * dx + dy * dy <= squared_bound ? 1.0 : found;
+    }
+    return found != 0;
+  }
+  double squared_distance(std::size_t slot, Point query) const {
+    const double dx = xs_[slot] - query.x;
+    const double dy = ys_[slot] - query.y;
+    return dx * dx + dy * dy;
+  }
+
+  std::vector<double> xs_;
+  std::vector<double> ys_;
+  std::vector<std::size_t> ids_;
+};
+
+// Defined here so the trees' leaf scans inline.
+inline void PointColumns::scan_nearest(std::size_t begin, std::size_t end, Point query, NearestCandidate& best) const {
+  for (std::size_t block = begin; block < end; block += block_size) {
+    const std::size_t block_end = std::min(end, block + block_size);
+    if (!any_within(block, block_end, query, best.squared_distance)) continue;
+    for (std::size_t slot = block; slot < block_end; ++slot) {
+      best.offer(squared_distance(slot, query), ids_[slot]);
+    }
+  }
+}
+
+inline void PointColumns::scan_within(std::size_t begin, std::size_t end, Point query, double squared_bound,
+                                      std::vector<std::size_t>& out) const {
+  for (std::size_t block = begin; block < end; block += block_size) {
+    const std::size_t block_end = std::min(end, block + block_size);
+    if (!any_within(block, block_end, query, squared_bound)) continue;
+    for (std::size_t slot = block; slot < block_end; ++slot) {
+      if (squared_distance(slot, query) <= squared_bound) out.push_back(ids_[slot]);
+    }
+  }
+}
+
+class BruteForceNearest final : public NearestNeighbors {
+ public:
+  explicit BruteForceNearest(LookupCounter& counter) : NearestNeighbors(counter) {}
+
+  void insert(std::size_t id, Point point) override;
+  void remove(std::size_t id) override;
+  std::size_t size() const override { return points_.size(); }
+  void clear() override;
+
+ private:
+  std::optional<std::size_t> find_nearest(Point query) const override;
+  void find_within_radius(Point query, double radius, std::vector<std::size_t>& out) const override;
+
+  PointColumns points_;  // contiguous, in no particular order
+  std::unordered_map<std::size_t, std::size_t> slot_by_id_;
+};
+
+}  // namespace replan::geometry

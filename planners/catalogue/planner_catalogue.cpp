@@ -1,0 +1,54 @@
+#include "planners/catalogue/planner_catalogue.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "planners/drrt/drrt.h"
+#include "planners/epn/epn.h"
+#include "planners/mprrt/mprrt.h"
+#include "planners/multistage/multistage.h"
+#include "planners/multistage/rrt_epn.h"
+#include "planners/ret/ret.h"
+#include "planners/rrt/errt.h"
+#include "planners/rrt/retraction_rrt.h"
+#include "planners/rrt/rrt.h"
+#include "planners/rrt/rrt_connect.h"
+#ifdef REPLAN_WITH_OMPL
+#include "planners/ompl/ompl_planners.h"
+#endif
+
+namespace replan::planners {
+
+const std::vector<PlannerDescription>& planner_catalogue() {
+  static const std::vector<PlannerDescription> catalogue{
+      rrt_connect_description(), rrt_description(),        retraction_rrt_description(), errt_description(),
+      drrt_adv_description(),    drrt_noadv_description(), mprrt_adv_description(),      mprrt_noadv_description(),
+      ret_description(),         epn_description(),        rrt_epn_description(),        multistage_description(),
+  };
+  return catalogue;
+}
+
+const PlannerDescription* find_planner(std::string_view name) {
+  if (name.starts_with("ompl:")) {
+#ifdef REPLAN_WITH_OMPL
+    return &ompl_planner(name);
+#else
+    throw std::invalid_argument("planner '" + std::string(name) + "': replan was built without OMPL");
+#endif
+  }
+  const auto& catalogue = planner_catalogue();
+  const auto found = std::find_if(catalogue.begin(), catalogue.end(),
+                                  [name](const PlannerDescription& planner) { return planner.name == name; });
+  return found == catalogue.end() ? nullptr : &*found;
+}
+
+std::vector<std::string> planner_names() {
+  std::vector<std::string> names;
+  for (const PlannerDescription& planner : planner_catalogue()) names.push_back(planner.name);
+#ifdef REPLAN_WITH_OMPL
+  for (std::string& name : ompl_planner_names()) names.push_back(std::move(name));
+#endif
+  return names;
+}
+
+}  // namespace replan::planners

@@ -1,0 +1,24 @@
+// Every planner by name, with its declared parameters: the command line, the scenario
+// checker and the reports all read this one list, so a planner is added in one place.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planners/core/planner_description.h"
+
+namespace replan::planners {
+
+const std::vector<PlannerDescription>& planner_catalogue();
+// nullptr if no planner has that name. OMPL's planners are named ompl:<Name>; for an
+// ompl: name OMPL does not offer, or any when replan was built without OMPL, throws
+// std::invalid_argument saying so.
+const PlannerDescription* find_planner(std::string_view name);
+
+// Every name find_planner() accepts: the catalogue's, then OMPL's when replan has it.
+std::vector<std::string> planner_names();
+
+}  // namespace replan::planners

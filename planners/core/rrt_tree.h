@@ -1,0 +1,59 @@
+// A rapidly-exploring tree: nodes with parent and child links, and a nearest-neighbour
+// index over the nodes that counts the look-ups. Nodes can be removed with their
+// subtrees (DRRT, MP-RRT) and the tree re-rooted; node ids are never reused, so an id
+// names one point for the tree's lifetime.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "geometry/exact/primitives.h"
+#include "geometry/nearest/nearest_neighbors.h"
+
+namespace replan::planners {
+
+class RrtTree {
+ public:
+  static constexpr std::size_t no_parent = static_cast<std::size_t>(-1);
+
+  RrtTree(geometry::Point root, geometry::NearestNeighborsKind kind, geometry::LookupCounter& lookups);
+
+  std::size_t add(geometry::Point point, std::size_t parent);
+  // Removes `node` and its descendants; returns them, `node` first. The root can be
+  // removed only with the whole tree.
+  std::vector<std::size_t> remove_subtree(std::size_t node);
+  // Makes `node` the root by reversing the parent links on its way to the old root.
+  void reroot(std::size_t node);
+
+  std::size_t root() const { return root_; }
+  // Ids run from 0 to id_bound() - 1; some may have been removed.
+  std::size_t id_bound() const { return points_.size(); }
+  std::size_t size() const { return live_count_; }
+  bool contains(std::size_t node) const { return node < alive_.size() && alive_[node]; }
+  geometry::Point point(std::size_t node) const { return points_[node]; }
+  std::size_t parent(std::size_t node) const { return parents_[node]; }
+  const std::vector<std::size_t>& children(std::size_t node) const { return children_[node]; }
+  // The node closest to `query` (ties to the smallest id). Counts one look-up.
+  std::size_t nearest(geometry::Point query) const { return *index_->nearest(query); }
+  // Nodes within `radius` of `query`, ascending. Counts one look-up.
+  std::vector<std::size_t> within(geometry::Point query, double radius) const;
+  // The points from `node` up to the root, `node` first.
+  std::vector<geometry::Point> branch(std::size_t node) const;
+  // `node` and its descendants, `node` first, parents before children.
+  std::vector<std::size_t> subtree(std::size_t node) const;
+  void append_edges(std::vector<geometry::Segment>& out) const;
+
+ private:
+  void detach_from_parent(std::size_t node);
+
+  std::vector<geometry::Point> points_;
+  std::vector<std::size_t> parents_;
+  std::vector<std::vector<std::size_t>> children_;
+  std::vector<bool> alive_;
+  std::size_t live_count_ = 0;
+  std::size_t root_ = 0;
+  std::unique_ptr<geometry::NearestNeighbors> index_;
+};
+
+}  // namespace replan::planners

@@ -1,0 +1,189 @@
+#include "planners/drrt/drrt.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <memory>
+
+#include "planners/core/extend.h"
+#include "planners/core/sampling.h"
+
+namespace replan::planners {
+namespace {
+
+// `node` and its ancestors, `node` first.
+std::vector<std::size_t> chain_to_root(const RrtTree& tree, std::size_t node) {
+  std::vector<std::size_t> chain;
+  for (; node != RrtTree::no_parent; node = tree.parent(node)) chain.push_back(node);
+  return chain;
+}
+
+std::vector<geometry::Point> points_of(const RrtTree& tree, const std::vector<std::size_t>& nodes) {
+  std::vector<geometry::Point> points;
+  points.reserve(nodes.size());
+  for (const std::size_t node : nodes) points.push_back(tree.point(node));
+  return points;
+}
+
+std::vector<ParameterDeclaration> drrt_parameters() {
+  return {
+      {"waypoint_probability", 0.4, 0, 1, false,
+       "probability of sampling in the vicinity of a recently trimmed point rather than uniformly: 0.4, as "
+       "tuned by Ferguson et al. 2006 and kept by the thesis (§4.2)"},
+      {"vicinity_radius", 25, 1, 800, false,
+       "half-side of the square around a trimmed point where such samples fall, which neither source gives: 25 "
+       "units, two and a half robot widths, room to step round an obstacle the robot's size (10 to 100 measured "
+       "alike on the thesis's dynamic maps)"},
+      {"trimmed_cache_size", 200, 1, 1000000, true,
+       "capacity of ERRT's waypoint cache holding the trimmed points, replaced at random when full, which neither "
+       "source gives: 200, about what is trimmed from one joining of the trees to the next on the thesis's dynamic "
+       "maps (medians 111 and 254 points; 50 to unbounded measured alike)"},
+  };
+}
+
+}  // namespace
+
+Drrt::Drrt(PlannerSetup setup, DrrtAdvance advance)
+    : setup_(std::move(setup)),
+      advance_(advance),
+      waypoint_probability_(setup_.parameters.at("waypoint_probability")),
+      vicinity_radius_(setup_.parameters.at("vicinity_radius")),
+      cache_size_(static_cast<std::size_t>(setup_.parameters.at("trimmed_cache_size"))),
+      trimmed_points_(cache_size_) {}
+
+void Drrt::plan(const PlanningContext& context, const Budget& budget) {
+  if (!goal_tree_) {
+    goal_tree_.emplace(context.goal, setup_, context.known.map_bounds());
+    start_regrowth(context);
+    ++restarts_;
+  }
+  follow_robot(context);
+  trim_changed(context);
+  // The robot's node went with a trimmed branch: its path to the goal is cut.
+  if (!robot_tree_ && !goal_tree_->tree.contains(path_nodes_.front())) start_regrowth(context);
+  if (robot_tree_) grow(context, budget);
+  goal_tree_->edges.file_new_edges(goal_tree_->tree);
+  if (robot_tree_) robot_tree_->edges.file_new_edges(robot_tree_->tree);
+  publish_path();
+}
+
+bool Drrt::may_advance() const {
+  return path_.size() > 1 && (advance_ == DrrtAdvance::while_disconnected || !robot_tree_);
+}
+
+void Drrt::append_tree_edges(std::vector<geometry::Segment>& out) const {
+  if (goal_tree_) goal_tree_->tree.append_edges(out);
+  if (robot_tree_) robot_tree_->tree.append_edges(out);
+}
+
+void Drrt::start_regrowth(const PlanningContext& context) {
+  robot_tree_.emplace(context.robot, setup_, context.known.map_bounds());
+  sampled_robot_ = false;
+  path_nodes_ = {robot_tree_->tree.root()};
+}
+
+void Drrt::trim_changed(const PlanningContext& context) {
+  if (context.changes.empty()) return;
+  const std::vector<geometry::Box> boxes = changed_obstacle_boxes(context.changes, context.known.robot_half_size());
+  for (TrimmableTree* trimmed : {&*goal_tree_, robot_tree_ ? &*robot_tree_ : nullptr}) {
+    if (!trimmed) continue;
+    trimmed_points_.add_plan(trimmed->edges.trim(trimmed->tree, boxes, context.known), setup_.random);
+  }
+}
+
+void Drrt::follow_robot(const PlanningContext& context) {
+  if (path_.empty()) return;
+  TrimmableTree& trimmed = followed();
+  RrtTree& tree = trimmed.tree;
+  // The run loop dropped the waypoints the robot passed; the last node it passed leads.
+  path_nodes_.erase(path_nodes_.begin(), path_nodes_.end() - static_cast<std::ptrdiff_t>(path_.size()));
+  if (tree.point(path_nodes_.front()) != context.robot) {
+    // The robot's leg lies on a checked edge only up to rounding, so it is checked itself.
+    const std::size_t next = path_nodes_[1];
+    if (!context.known.is_free(geometry::Segment{tree.point(next), context.robot})) {
+      start_regrowth(context);
+      return;
+    }
+    path_nodes_.front() = tree.add(context.robot, next);
+  }
+  if (!robot_tree_ || tree.root() == path_nodes_.front()) return;
+  // -adv drove along the robot's tree: its root follows the robot, and each edge on the
+  // way to the old root now belongs to its other end.
+  const std::vector<std::size_t> reversed = chain_to_root(tree, path_nodes_.front());
+  tree.reroot(path_nodes_.front());
+  for (const std::size_t node : reversed) {
+    if (tree.parent(node) != RrtTree::no_parent) trimmed.edges.refile_edge(tree, node);
+  }
+}
+
+void Drrt::grow(const PlanningContext& context, const Budget& budget) {
+  while (!budget.exhausted()) {
+    const geometry::Point sample = next_sample(context.known);
+    const Extension from_robot = extend(robot_tree_->tree, sample, context.known);
+    const Extension from_goal = extend(goal_tree_->tree, sample, context.known);
+    if (from_robot.result == ExtendResult::reached && from_goal.result == ExtendResult::reached) {
+      merge(from_robot.node, from_goal.node);
+      return;
+    }
+  }
+}
+
+geometry::Point Drrt::next_sample(const geometry::CollisionChecker& known) {
+  if (!sampled_robot_) {
+    sampled_robot_ = true;
+    return robot_tree_->tree.point(robot_tree_->tree.root());
+  }
+  if (trimmed_points_.size() > 0 && setup_.random.chance(waypoint_probability_)) {
+    return sample_near(*trimmed_points_.sample(setup_.random), vicinity_radius_, known, setup_.random);
+  }
+  return sample_uniform(known, setup_.random);
+}
+
+void Drrt::merge(std::size_t robot_tree_node, std::size_t goal_tree_node) {
+  RrtTree& from = robot_tree_->tree;
+  RrtTree& into = goal_tree_->tree;
+  const std::size_t robot = from.root();
+  // Hung from the joining node, the robot's tree keeps its edges with their directions
+  // reversed on the way from the joint to the robot.
+  from.reroot(robot_tree_node);
+  std::vector<std::size_t> in_goal_tree(from.id_bound(), RrtTree::no_parent);
+  const std::vector<std::size_t> order = from.subtree(robot_tree_node);
+  in_goal_tree[robot_tree_node] = goal_tree_node;
+  for (auto node = order.begin() + 1; node != order.end(); ++node) {
+    in_goal_tree[*node] = into.add(from.point(*node), in_goal_tree[from.parent(*node)]);
+  }
+  path_nodes_ = {in_goal_tree[robot]};
+  robot_tree_.reset();
+  trimmed_points_ = WaypointCache(cache_size_);
+}
+
+void Drrt::publish_path() {
+  if (robot_tree_ && advance_ == DrrtAdvance::while_disconnected) {
+    const RrtTree& tree = robot_tree_->tree;
+    path_nodes_ = chain_to_root(tree, tree.nearest(goal_tree_->tree.point(goal_tree_->tree.root())));
+    std::reverse(path_nodes_.begin(), path_nodes_.end());
+  } else if (robot_tree_) {
+    path_nodes_ = {robot_tree_->tree.root()};
+  } else {
+    path_nodes_ = chain_to_root(goal_tree_->tree, path_nodes_.front());
+  }
+  path_ = Path(points_of(followed().tree, path_nodes_));
+}
+
+PlannerDescription drrt_adv_description() {
+  return {"drrt-adv",
+          "DRRT (Ferguson et al. 2006): trims a goal-rooted tree where changes cut it and regrows it near the cuts; "
+          "drives towards the goal while the trees are apart",
+          drrt_parameters(),
+          [](PlannerSetup setup) { return std::make_unique<Drrt>(std::move(setup), DrrtAdvance::while_disconnected); }};
+}
+
+PlannerDescription drrt_noadv_description() {
+  return {"drrt-noadv",
+          "DRRT (Ferguson et al. 2006): trims a goal-rooted tree where changes cut it and regrows it near the cuts; "
+          "drives only while the trees are joined",
+          drrt_parameters(), [](PlannerSetup setup) {
+            return std::make_unique<Drrt>(std::move(setup), DrrtAdvance::only_when_connected);
+          }};
+}
+
+}  // namespace replan::planners

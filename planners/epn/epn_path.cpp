@@ -1,0 +1,307 @@
+#include "planners/epn/epn_path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <tuple>
+
+#include "geometry/exact/box_ops.h"
+#include "geometry/exact/segment_box.h"
+#include "planners/core/path.h"
+
+namespace replan::planners {
+namespace {
+
+// How far past a rectangle's exit the walk starts again: far above the rounding of the
+// exit point (about 1e-13 on maps of a thousand units), far below any rectangle's size.
+constexpr double step_past_exit = 1e-6;
+
+struct MetBox {
+  geometry::Box box;
+  bool static_obstacle;
+};
+
+// The configuration-space box of the obstacle a contact along `segment` names: a static
+// one is filed in a cell the segment crosses, else it is a moving one.
+std::optional<MetBox> box_of(const geometry::CollisionChecker& known, geometry::ObstacleId id,
+                             const geometry::Segment& segment) {
+  std::optional<MetBox> found;
+  known.static_obstacles().visit_candidates(segment, [&](const geometry::IndexedBox& candidate) {
+    if (candidate.id != id) return false;
+    found = MetBox{candidate.box, true};
+    return true;
+  });
+  if (found) return found;
+  for (const geometry::IndexedBox& moving : known.moving_obstacles().boxes()) {
+    if (moving.id == id) return MetBox{moving.box, false};
+  }
+  return std::nullopt;
+}
+
+// Where a segment that meets the box leaves it (Liang-Barsky, rounded).
+double exit_parameter(const geometry::Segment& s, const geometry::Box& box) {
+  double exit = 1;
+  const auto clip = [&exit](double origin, double delta, double low, double high) {
+    if (delta > 0) exit = std::min(exit, (high - origin) / delta);
+    if (delta < 0) exit = std::min(exit, (low - origin) / delta);
+  };
+  clip(s.source.x, s.target.x - s.source.x, box.min.x, box.max.x);
+  clip(s.source.y, s.target.y - s.source.y, box.min.y, box.max.y);
+  return std::max(exit, 0.0);
+}
+
+}  // namespace
+
+geometry::Box joined_box(const geometry::Box& a, const geometry::Box& b) {
+  return {{std::min(a.min.x, b.min.x), std::min(a.min.y, b.min.y)},
+          {std::max(a.max.x, b.max.x), std::max(a.max.y, b.max.y)}};
+}
+
+double turn_angle(geometry::Point a, geometry::Point b, geometry::Point c) {
+  const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
+  return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
+}
+
+std::vector<ObstacleRegion> EpnEvaluator::obstacle_regions(const geometry::Segment& segment, std::size_t limit) const {
+  std::vector<ObstacleRegion> regions;
+  const double length = distance(segment.source, segment.target);
+  double resume = 0;         // where the walk goes on, as a parameter of `segment`
+  double previous_exit = 0;  // where it left the last rectangle
+  while (true) {
+    const geometry::Segment rest = resume == 0 ? segment : geometry::Segment{point_at(segment, resume), segment.target};
+    const auto contact = known_.first_contact(rest);
+    if (!contact) break;
+    const std::optional<MetBox> met =
+        contact->obstacle == geometry::map_boundary_id ? std::nullopt : box_of(known_, contact->obstacle, rest);
+    const double entry = resume + contact->parameter * (1 - resume);
+    const bool continues_region = !regions.empty() && !regions.back().map_boundary && met &&
+                                  (entry - previous_exit) * length <= 2 * step_past_exit;
+    if (continues_region) {
+      regions.back().bounds = joined_box(regions.back().bounds, met->box);
+      regions.back().static_obstacle = regions.back().static_obstacle || met->static_obstacle;
+    } else {
+      if (regions.size() == limit) break;
+      regions.push_back(met ? ObstacleRegion{met->box, met->static_obstacle, false} : ObstacleRegion{{}, true, true});
+    }
+    // Beyond the map's boundary nothing more is counted.
+    if (!met) break;
+    previous_exit = resume + exit_parameter(rest, met->box) * (1 - resume);
+    if (previous_exit >= 1 || length == 0) break;
+    resume = previous_exit + step_past_exit / length;
+    if (resume >= 1) break;
+  }
+  return regions;
+}
+
+std::size_t EpnSegmentMemo::Hash::operator()(const geometry::Segment& segment) const {
+  std::size_t hash = 0;
+  for (const double coordinate : {segment.source.x, segment.source.y, segment.target.x, segment.target.y}) {
+    hash = hash * 0x9e3779b97f4a7c15ULL + std::hash<double>{}(coordinate);
+  }
+  return hash;
+}
+
+EpnSegmentMemo::Entry* EpnSegmentMemo::find(const geometry::Segment& segment) {
+  const auto found = entries_.find(segment);
+  return found == entries_.end() ? nullptr : &found->second;
+}
+
+EpnSegmentMemo::Entry& EpnSegmentMemo::insert(const geometry::Segment& segment, const Entry& entry) {
+  return entries_.insert_or_assign(segment, entry).first->second;
+}
+
+std::pair<std::size_t, bool> EpnEvaluator::crossings(const geometry::Segment& segment) const {
+  if (memo_) {
+    if (const EpnSegmentMemo::Entry* known = memo_->find(segment)) return {known->crossings, known->crosses_static};
+  }
+  const std::vector<ObstacleRegion> regions = obstacle_regions(segment);
+  const bool crosses_static =
+      std::any_of(regions.begin(), regions.end(), [](const ObstacleRegion& region) { return region.static_obstacle; });
+  if (memo_) memo_->insert(segment, {regions.size(), crosses_static, std::nullopt});
+  return {regions.size(), crosses_static};
+}
+
+double EpnEvaluator::clearance_penalty(const geometry::Segment& segment) const {
+  if (weights_.clearance == 0) return 0;
+  EpnSegmentMemo::Entry* known = memo_ ? memo_->find(segment) : nullptr;
+  if (known && known->clearance_penalty) return *known->clearance_penalty;
+  const double penalty = measure_clearance_penalty(segment);
+  if (known) {
+    known->clearance_penalty = penalty;
+  } else if (memo_) {
+    memo_->insert(segment, {0, false, penalty});  // only free segments are measured
+  }
+  return penalty;
+}
+
+double EpnEvaluator::measure_clearance_penalty(const geometry::Segment& segment) const {
+  const double length = distance(segment.source, segment.target);
+  // A segment of no length has no side; any direction will do.
+  const double normal_x = length > 0 ? -(segment.target.y - segment.source.y) / length : 0;
+  const double normal_y = length > 0 ? (segment.target.x - segment.source.x) / length : 1;
+  const auto clear_by = [&](double offset) {
+    for (const double side : {offset, -offset}) {
+      const geometry::Point shift{side * normal_x, side * normal_y};
+      const geometry::Segment beside{{segment.source.x + shift.x, segment.source.y + shift.y},
+                                     {segment.target.x + shift.x, segment.target.y + shift.y}};
+      if (!known_.is_free(beside)) return false;
+    }
+    return true;
+  };
+  const double tau = weights_.desired_clearance;
+  if (clear_by(tau)) return 0;
+  const double gap = clear_by(tau / 2) ? tau / 2 : 0;
+  return std::expm1(weights_.clearance_steepness * (tau - gap));
+}
+
+EpnPath::EpnPath(const std::vector<geometry::Point>& points) {
+  if (points.size() < 2) throw std::invalid_argument("EpnPath: a path needs the robot's position and the goal");
+  nodes_.reserve(points.size());
+  for (const geometry::Point point : points) nodes_.push_back(Node{point});
+}
+
+EpnPath EpnPath::joined(const EpnPath& head, std::size_t head_last, const EpnPath& tail, std::size_t tail_first) {
+  EpnPath path;
+  path.nodes_.assign(head.nodes_.begin(), head.nodes_.begin() + static_cast<std::ptrdiff_t>(head_last + 1));
+  path.nodes_.insert(path.nodes_.end(), tail.nodes_.begin() + static_cast<std::ptrdiff_t>(tail_first),
+                     tail.nodes_.end());
+  path.forget_segment(head_last);
+  return path;
+}
+
+std::vector<geometry::Point> EpnPath::points() const {
+  std::vector<geometry::Point> points;
+  points.reserve(nodes_.size());
+  for (const Node& node : nodes_) points.push_back(node.point);
+  return points;
+}
+
+void EpnPath::forget_segment(std::size_t i) {
+  nodes_[i].segment_current = false;
+  nodes_[i].clearance_current = false;
+  evaluated_ = false;
+}
+
+void EpnPath::move_node(std::size_t i, geometry::Point point) {
+  nodes_[i].point = point;
+  nodes_[i].point_current = false;
+  if (i + 1 < nodes_.size()) forget_segment(i);
+  if (i > 0) forget_segment(i - 1);
+  evaluated_ = false;
+}
+
+void EpnPath::insert_node(std::size_t i, geometry::Point point) {
+  nodes_.insert(nodes_.begin() + static_cast<std::ptrdiff_t>(i), Node{point});
+  forget_segment(i - 1);
+}
+
+void EpnPath::erase_node(std::size_t i) {
+  nodes_.erase(nodes_.begin() + static_cast<std::ptrdiff_t>(i));
+  forget_segment(i - 1);
+}
+
+void EpnPath::mark_segment_free(std::size_t i) {
+  forget_segment(i);
+  nodes_[i].crossings = 0;
+  nodes_[i].crosses_static = false;
+  nodes_[i].segment_current = true;
+}
+
+bool EpnPath::forget_near(const geometry::Box& region, Change change) {
+  bool forgot = false;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const Node& node = nodes_[i];
+    if (geometry::contains(region, node.point)) {
+      nodes_[i].point_current = false;
+      forgot = true;
+    }
+    // A segment through a static obstacle stays unfeasible whatever the moving ones do.
+    if (change == Change::moved && node.segment_current && node.crosses_static) continue;
+    if (i + 1 < nodes_.size() && geometry::do_intersect(segment(i), region)) {
+      forget_segment(i);
+      forgot = true;
+    }
+  }
+  if (forgot) evaluated_ = false;
+  return forgot;
+}
+
+void EpnPath::forget_all() {
+  for (Node& node : nodes_) node.point_current = node.segment_current = node.clearance_current = false;
+  evaluated_ = false;
+}
+
+void EpnPath::evaluate(const EpnEvaluator& evaluator) {
+  const std::size_t last = nodes_.size() - 1;
+  feasible_ = true;
+  for (std::size_t i = 0; i < last; ++i) {
+    Node& node = nodes_[i];
+    if (!node.segment_current) {
+      std::tie(node.crossings, node.crosses_static) = evaluator.crossings(segment(i));
+      node.segment_current = true;
+      node.clearance_current = false;
+    }
+    if (node.crossings == 0 && !node.clearance_current) {
+      node.clearance_penalty = evaluator.clearance_penalty(segment(i));
+      node.clearance_current = true;
+    }
+    feasible_ = feasible_ && node.crossings == 0;
+  }
+  for (std::size_t i = 0; i <= last; ++i) {
+    Node& node = nodes_[i];
+    if (node.point_current) continue;
+    // A node with a free segment on either side is free itself.
+    const bool on_free_segment = (i > 0 && nodes_[i - 1].crossings == 0) || (i < last && node.crossings == 0);
+    node.point_free = on_free_segment || evaluator.is_free(node.point);
+    node.point_current = true;
+  }
+  const EpnWeights& w = evaluator.weights();
+  cost_ = feasible_ ? w.distance * length() + w.smoothness * smoothness() + w.clearance * clearance()
+                    : static_cast<double>(intersections()) + intersections_per_unfeasible_segment();
+  evaluated_ = true;
+}
+
+std::size_t EpnPath::intersections() const {
+  std::size_t total = 0;
+  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) total += nodes_[i].crossings;
+  return total;
+}
+
+double EpnPath::intersections_per_unfeasible_segment() const {
+  std::size_t unfeasible = 0;
+  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) unfeasible += nodes_[i].crossings > 0 ? 1 : 0;
+  return unfeasible == 0 ? 0 : static_cast<double>(intersections()) / static_cast<double>(unfeasible);
+}
+
+double EpnPath::length() const {
+  double total = 0;
+  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) total += distance(nodes_[i].point, nodes_[i + 1].point);
+  return total;
+}
+
+double EpnPath::smoothness() const {
+  std::vector<geometry::Point> corners;
+  for (const Node& node : nodes_) {
+    if (corners.empty() || corners.back() != node.point) corners.push_back(node.point);
+  }
+  double sharpest = 0;
+  for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
+    const double shorter = std::min(distance(corners[i - 1], corners[i]), distance(corners[i], corners[i + 1]));
+    sharpest = std::max(sharpest, turn_angle(corners[i - 1], corners[i], corners[i + 1]) / shorter);
+  }
+  return sharpest;
+}
+
+double EpnPath::clearance() const {
+  double worst = 0;
+  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) worst = std::max(worst, nodes_[i].clearance_penalty);
+  return worst;
+}
+
+bool is_better(const EpnPath& a, const EpnPath& b) {
+  if (a.feasible() != b.feasible()) return a.feasible();
+  return a.cost() < b.cost();
+}
+
+}  // namespace replan::planners
