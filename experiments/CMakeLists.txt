@@ -32,7 +32,8 @@ target_include_directories(replan_runner PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gen
 file(GLOB cli_sources CONFIGURE_DEPENDS ${here}/cli/*.cpp)
 list(REMOVE_ITEM cli_sources ${here}/cli/main.cpp)
 add_library(replan_cli STATIC ${cli_sources})
-target_include_directories(replan_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(replan_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                             $<INSTALL_INTERFACE:${REPLAN_INSTALL_INCLUDEDIR}>)
 target_link_libraries(replan_cli PUBLIC replan_report)
 
 # Everything above geometry and planners, for the tests and benchmarks.
@@ -41,10 +42,16 @@ target_link_libraries(replan_experiments INTERFACE replan_cli)
 
 add_executable(replan ${here}/cli/main.cpp)
 target_link_libraries(replan PRIVATE replan_cli CLI11::CLI11)
-# `replan report` puts the thesis's published numbers beside ours.
-target_compile_definitions(replan PRIVATE REPLAN_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/data/reference")
-# `replan figures`, `paper` and `reproduce` use the gnuplot scripts, the paper's sources
-# and the bundled experiment files of the source tree.
-target_compile_definitions(replan PRIVATE REPLAN_PLOTS_DIR="${here}/report/plots"
-                                          REPLAN_PAPER_DIR="${PROJECT_SOURCE_DIR}/paper"
-                                          REPLAN_EXPERIMENTS_DIR="${PROJECT_SOURCE_DIR}/data/experiments")
+# Plugins call replan's code, which the program exports to them (ENABLE_EXPORTS) whole:
+# every object of every layer, not only those the program itself needs, so that a plugin
+# finds all of what the installed headers declare. One copy in the process: the catalogue,
+# the plugins' registry and every other static state are the program's.
+set_target_properties(replan PROPERTIES ENABLE_EXPORTS ON)
+get_property(replan_layers GLOBAL PROPERTY REPLAN_LAYERS)
+foreach(layer ${replan_layers} replan_cli)
+  target_sources(replan PRIVATE $<TARGET_OBJECTS:${layer}>)
+endforeach()
+# The source tree is where an uninstalled program finds the thesis's numbers, the plot
+# scripts, the paper's sources and the bundled experiments (data_paths.h).
+set_property(SOURCE ${here}/cli/data_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             REPLAN_SOURCE_TREE="${PROJECT_SOURCE_DIR}")

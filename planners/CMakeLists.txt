@@ -14,3 +14,11 @@ if(OMPL_FOUND)
   target_link_libraries(replan_planners PRIVATE replan_ompl)
   target_compile_definitions(replan_planners PUBLIC REPLAN_WITH_OMPL)
 endif()
+
+# What a planner plugin (catalogue/plugin.h) compiles with: replan's headers and compile
+# options and CGAL's headers, but none of replan's libraries: the `replan` program that
+# loads the plugin exports their code to it.
+add_library(replan_plugin INTERFACE)
+target_include_directories(replan_plugin INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                   $<INSTALL_INTERFACE:${REPLAN_INSTALL_INCLUDEDIR}>)
+target_link_libraries(replan_plugin INTERFACE replan_options CGAL::CGAL)

@@ -85,3 +85,31 @@ if(OMPL_FOUND)
 else()
   add_cli_failure(ompl_absent "replan was built without OMPL" run data/scenarios/static-map1.toml --planner ompl:RRTConnect)
 endif()
+
+# Plugins: the example planner and one built for another interface version, as the
+# `replan` program loads them (replan::plugin, as outside the tree).
+add_library(replan_example_plugin MODULE ${PROJECT_SOURCE_DIR}/planners/examples/straight-line/straight_line.cpp)
+target_link_libraries(replan_example_plugin PRIVATE replan_plugin)
+add_library(replan_wrong_version_plugin MODULE install/wrong_version_plugin.cpp)
+target_link_libraries(replan_wrong_version_plugin PRIVATE replan_plugin)
+# A folder of its own: a folder of $REPLAN_PLUGIN_PATH loads every plugin in it.
+set_target_properties(replan_wrong_version_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/wrong-version)
+add_dependencies(replan_tests replan_example_plugin replan_wrong_version_plugin)
+add_cli_failure(plugin_wrong_version
+                "plugin .*libreplan_wrong_version_plugin.so: built for plugin interface version 2, but this replan has version 1"
+                --plugin $<TARGET_FILE:replan_wrong_version_plugin> list-planners)
+add_cli_failure(plugin_missing "plugin-absent.so" list-planners --plugin plugin-absent.so)
+add_test(NAME cli_plugin_lists_its_planner COMMAND replan list-planners --plugin $<TARGET_FILE:replan_example_plugin>)
+set_tests_properties(cli_plugin_lists_its_planner PROPERTIES PASS_REGULAR_EXPRESSION "multistage\n(.*\n)*straight-line\n")
+add_test(NAME cli_plugin_on_path COMMAND ${CMAKE_COMMAND} -E env REPLAN_PLUGIN_PATH=/nonexistent:$<TARGET_FILE_DIR:replan_example_plugin>
+                                         $<TARGET_FILE:replan> describe straight-line)
+set_tests_properties(cli_plugin_on_path PROPERTIES PASS_REGULAR_EXPRESSION "^straight-line: drives straight")
+add_test(NAME cli_plugin_runs COMMAND replan --plugin $<TARGET_FILE:replan_example_plugin> run
+         data/scenarios/static-map1.toml --planner straight-line WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_plugin_runs PROPERTIES PASS_REGULAR_EXPRESSION "\"planner\": \"straight-line\"")
+add_test(NAME cli_describe_multistage COMMAND replan describe multistage)
+set_tests_properties(cli_describe_multistage PROPERTIES PASS_REGULAR_EXPRESSION "vicinity = 40.*restart_seconds = 1")
+add_cli_failure(describe_misspelt "no planner named 'mutlistage'; did you mean 'multistage'\\?" describe mutlistage)
+# Install into a fresh prefix, build the example against it alone, and use it there.
+add_test(NAME install_and_plugin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_and_plugin PROPERTIES TIMEOUT 900)

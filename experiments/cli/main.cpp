@@ -1,11 +1,14 @@
 // The `replan` command-line tool: one subcommand per job, each in its own file.
 #include <unistd.h>
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
 #include "experiments/cli/bench_command.h"
 #include "experiments/cli/collide_command.h"
+#include "experiments/cli/data_paths.h"
+#include "experiments/cli/describe_command.h"
 #include "experiments/cli/run_command.h"
 #include "experiments/cli/verify_command.h"
 #include "experiments/report/figures.h"
@@ -16,6 +19,7 @@
 #include "experiments/runner/experiment.h"
 #include "experiments/runner/merge.h"
 #include "experiments/scenario/scenario_keys.h"
+#include "planners/catalogue/plugin_loader.h"
 
 namespace {
 
@@ -106,7 +110,7 @@ void add_report(CLI::App& app, replan::experiments::ReportOptions& options) {
       ->check(CLI::ExistingDirectory);
   report->add_option("--reference", options.reference,
                      "Planner the others are tested against (default: multistage if it ran, else the first by name)");
-  options.thesis_reference = REPLAN_REFERENCE_DIR;
+  options.thesis_reference = replan::experiments::data_paths().reference();
   report
       ->add_option("--thesis-reference", options.thesis_reference,
                    "Folder of the thesis's published numbers (thesis.csv, thesis-sweep.csv)")
@@ -120,8 +124,9 @@ void add_figures(CLI::App& app, replan::experiments::FigureOptions& options) {
   figures->add_option("folder", options.folder, "An experiment's output folder")
       ->required()
       ->check(CLI::ExistingDirectory);
-  options.plots = REPLAN_PLOTS_DIR;
-  options.thesis_reference = REPLAN_REFERENCE_DIR;
+  const auto data = replan::experiments::data_paths();
+  options.plots = data.plots();
+  options.thesis_reference = data.reference();
   figures->add_option("--thesis-reference", options.thesis_reference, "Folder of the thesis's published numbers")
       ->capture_default_str();
   figures->callback([&options] {
@@ -137,7 +142,7 @@ void add_paper(CLI::App& app, replan::experiments::PaperOptions& options) {
   paper->add_option("folder", options.folder, "A folder `replan report` and `replan figures` have written")
       ->required()
       ->check(CLI::ExistingDirectory);
-  options.source = REPLAN_PAPER_DIR;
+  options.source = replan::experiments::data_paths().paper();
   paper->callback([&options] { std::cout << replan::experiments::build_paper(options).string() << '\n'; });
 }
 
@@ -151,10 +156,11 @@ void add_reproduce(CLI::App& app, replan::experiments::ReproduceOptions& options
   reproduce->add_option("--experiments", options.experiments, "Run these experiment files instead of the thesis's")
       ->check(CLI::ExistingFile);
   add_run_guards(*reproduce, options.guards);
-  options.experiment_folder = REPLAN_EXPERIMENTS_DIR;
-  options.thesis_reference = REPLAN_REFERENCE_DIR;
-  options.plots = REPLAN_PLOTS_DIR;
-  options.paper = REPLAN_PAPER_DIR;
+  const auto data = replan::experiments::data_paths();
+  options.experiment_folder = data.experiments();
+  options.thesis_reference = data.reference();
+  options.plots = data.plots();
+  options.paper = data.paper();
   reproduce->callback([&options] { replan::experiments::reproduce(options, std::cout, std::cerr, progress_style()); });
 }
 
@@ -204,6 +210,23 @@ void add_export_ompl(CLI::App& app, std::filesystem::path& folder, std::filesyst
   });
 }
 
+void add_describe(CLI::App& app, std::string& planner) {
+  CLI::App* describe =
+      app.add_subcommand("describe", "Print a planner's summary and every parameter with default, range and reason");
+  describe->add_option("planner", planner, "Planner name (see list-planners)")->required();
+  describe->callback([&planner] { replan::experiments::run_describe(planner, std::cout); });
+}
+
+// Global, before or after the subcommand: the plugins load while the command line is read,
+// before any command runs.
+void add_plugins(CLI::App& app, std::vector<std::filesystem::path>& files) {
+  app.fallthrough();
+  app.add_option("--plugin", files, "Load a planner plugin (a shared library, see planners/catalogue/plugin.h)")
+      ->allow_extra_args(false)  // one file an occurrence: the next word may be the command
+      ->check(CLI::ExistingFile)
+      ->each([](const std::string& file) { replan::planners::load_plugin(file); });
+}
+
 void add_listings(CLI::App& app) {
   app.add_subcommand("list-planners", "Print the registered planner names, one a line")->callback([] {
     replan::experiments::list_planners(std::cout);
@@ -221,6 +244,8 @@ int main(int argc, char** argv) {
       "replan: on-line path planning among moving, appearing and "
       "unknown obstacles"};
   app.require_subcommand(1);
+  std::vector<std::filesystem::path> plugin_files;
+  add_plugins(app, plugin_files);  // first: its fallthrough is inherited by the subcommands added after
   replan::experiments::CollideOptions collide_options;
   std::string segments_file;
   add_collide(app, collide_options, segments_file);
@@ -245,8 +270,12 @@ int main(int argc, char** argv) {
   add_bench(app, bench_options);
   std::filesystem::path export_folder, export_out;
   add_export_ompl(app, export_folder, export_out);
+  std::string described_planner;
+  add_describe(app, described_planner);
   add_listings(app);
   try {
+    if (const char* plugin_path = std::getenv("REPLAN_PLUGIN_PATH"))
+      replan::planners::load_plugins_on_path(plugin_path);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     return app.exit(error);

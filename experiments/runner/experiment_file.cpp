@@ -12,13 +12,14 @@
 #include "experiments/scenario/planner_parameters.h"
 #include "experiments/scenario/scenario_error.h"
 #include "experiments/scenario/scenario_reader.h"
+#include "planners/catalogue/plugin_loader.h"
 
 namespace replan::experiments {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::string_view known_keys = "name, scenarios, planners and runs";
+constexpr std::string_view known_keys = "name, scenarios, planners, plugins and runs";
 
 std::size_t line_of(const toml::node& node) { return node.source().begin.line; }
 
@@ -36,7 +37,10 @@ class ExperimentFileReader {
     std::ranges::sort(entries, {}, [](const auto& entry) { return line_of(*entry.second); });
     const toml::array* scenario_files = nullptr;
     std::optional<std::int64_t> runs;
+    // Before the planners, which may name the plugins' planners wherever the key stands.
+    if (const toml::node* plugins = root.get("plugins")) load_plugins(nonempty_array(*plugins, "plugins"));
     for (const auto& [key, node] : entries) {
+      if (key == "plugins") continue;
       if (key == "name") {
         experiment_.name = string_value(*node, key);
       } else if (key == "scenarios") {
@@ -86,6 +90,17 @@ class ExperimentFileReader {
     if (!array) fail(line_of(node), key + " must be an array of strings");
     if (array->empty()) fail(line_of(node), key + " is empty");
     return *array;
+  }
+
+  void load_plugins(const toml::array& files) {
+    for (const toml::node& node : files) {
+      const fs::path file = (experiment_.file.parent_path() / string_value(node, "plugins")).lexically_normal();
+      try {
+        planners::load_plugin(file);
+      } catch (const std::runtime_error& refused) {
+        fail(line_of(node), refused.what());
+      }
+    }
   }
 
   void read_planners(const toml::array& names) {

@@ -4,8 +4,9 @@
 //   scenarios = ["../scenarios/dynamic-map1.toml", "../scenarios/dynamic-map2.toml"]
 //   planners = ["rrt-connect"]              # names from `replan list-planners`
 //   runs = 10                                # optional: overrides each scenario's runs
+//   plugins = ["plugins/libmine.so"]         # optional: planner plugins to load first
 //
-// Scenario files are relative to the experiment file; a sweep file stands for all of its
+// Scenario files and plugins are relative to the experiment file; a sweep file stands for all of its
 // scenarios.
 #pragma once
 

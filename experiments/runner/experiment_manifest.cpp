@@ -14,6 +14,7 @@
 #include "experiments/scenario/planner_parameters.h"
 #include "experiments/scenario/scenario_keys.h"
 #include "geometry/base/number_text.h"
+#include "planners/catalogue/plugin_loader.h"
 
 namespace replan::experiments {
 namespace {
@@ -22,6 +23,7 @@ namespace fs = std::filesystem;
 
 constexpr std::string_view manifest_name = "manifest.toml";
 constexpr std::string_view planners_key = "planners";
+constexpr std::string_view plugins_key = "plugins";
 
 std::string toml_string(std::string_view text) { return to_toml(ScenarioValue(std::string(text))); }
 
@@ -178,6 +180,12 @@ class ManifestParser {
           if (!parameters.is_table()) fail("the parameters of " + std::string(planner.str()) + " are not a table");
           flatten(*parameters.as_table(), "", settings.planners[std::string(planner.str())]);
         }
+      } else if (key == plugins_key && node.is_table()) {
+        for (const auto& [planner, plugin] : *node.as_table()) {
+          if (!plugin.is_table()) fail("the plugin of " + std::string(planner.str()) + " is not a table");
+          settings.plugins[std::string(planner.str())] = {text(*plugin.as_table(), "file"),
+                                                          text(*plugin.as_table(), "hash")};
+        }
       } else {
         toml::table single;
         single.insert(key, node);
@@ -239,6 +247,31 @@ std::string describe_difference(const std::map<std::string, std::string>& record
   return {};
 }
 
+// A planner recorded and run again must come from the same build of the same plugin, or
+// from replan itself both times.
+template <typename Conflict>
+void check_plugins(ScenarioSettings& recorded, const ScenarioSettings& now, const Conflict& conflict) {
+  const auto origin = [](const ScenarioSettings& settings, const std::string& planner) -> std::string {
+    const auto plugin = settings.plugins.find(planner);
+    return plugin == settings.plugins.end() ? "built in"
+                                            : "plugin " + plugin->second.file + " with hash " + plugin->second.hash;
+  };
+  for (const auto& [planner, parameters] : now.planners) {
+    if (!recorded.planners.contains(planner)) {
+      if (const auto plugin = now.plugins.find(planner); plugin != now.plugins.end()) {
+        recorded.plugins[planner] = plugin->second;
+      }
+      continue;
+    }
+    const auto before = recorded.plugins.find(planner);
+    const auto after = now.plugins.find(planner);
+    const bool same = (before == recorded.plugins.end()) == (after == now.plugins.end()) &&
+                      (after == now.plugins.end() || before->second.hash == after->second.hash);
+    if (!same)
+      throw conflict("planner " + planner + " was " + origin(recorded, planner) + ", now " + origin(now, planner));
+  }
+}
+
 // The larger of two counts of runs written as TOML integers.
 std::string more_runs(const std::string& a, const std::string& b) { return std::stoll(a) >= std::stoll(b) ? a : b; }
 
@@ -265,6 +298,7 @@ void Manifest::add_scenario(const std::string& name, const ScenarioSettings& set
     std::string& recorded_runs = recorded->second.keys[runs->first];
     recorded_runs = recorded_runs.empty() ? runs->second : more_runs(recorded_runs, runs->second);
   }
+  check_plugins(recorded->second, settings, conflict);
   for (const auto& [planner, parameters] : settings.planners) {
     const auto known = recorded->second.planners.find(planner);
     if (known == recorded->second.planners.end()) {
@@ -291,6 +325,9 @@ ScenarioSettings scenario_settings(const Scenario& scenario,
     auto& parameters = settings.planners[planner->name];
     for (const auto& [name, value] : resolve_planner_parameters(scenario, *planner)) {
       parameters[toml_key(name)] = to_toml(ScenarioValue(value));
+    }
+    if (const planners::LoadedPlugin* plugin = planners::plugin_of(planner->name)) {
+      settings.plugins[planner->name] = {plugin->file.string(), plugin->content_hash};
     }
   }
   return settings;
@@ -338,6 +375,10 @@ void write_manifest(const Manifest& manifest, const fs::path& folder) {
     for (const auto& [planner, parameters] : settings.planners) {
       out << "\n[" << table << '.' << planners_key << '.' << toml_key(planner) << "]\n";
       for (const auto& [parameter, value] : parameters) out << parameter << " = " << value << '\n';
+    }
+    for (const auto& [planner, plugin] : settings.plugins) {
+      out << "\n[" << table << '.' << plugins_key << '.' << toml_key(planner)
+          << "]\nfile = " << toml_string(plugin.file) << "\nhash = " << toml_string(plugin.hash) << '\n';
     }
   }
   const fs::path file = folder / manifest_name;

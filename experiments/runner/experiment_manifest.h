@@ -28,6 +28,13 @@ struct ScenarioSettings {
   std::map<std::string, std::string> keys;  // every scenario key that is set, by dotted name
   // Each planner run in the scenario, with every parameter it ran with.
   std::map<std::string, std::map<std::string, std::string>> planners;
+  // The plugin each plugin planner came from: its file, and the content hash that tells
+  // a rebuilt one (plugin_loader.h).
+  struct Plugin {
+    std::string file;
+    std::string hash;
+  };
+  std::map<std::string, Plugin> plugins;
 };
 
 struct ManifestInvocation {
@@ -56,7 +63,8 @@ struct Manifest {
 
   void add_experiment(const ManifestExperiment& experiment);  // once
   // Throws std::runtime_error if a scenario of that name is recorded with other settings,
-  // or a planner in it with other parameters; new planners join it.
+  // or a planner in it with other parameters or from another plugin build; new planners
+  // join it.
   void add_scenario(const std::string& name, const ScenarioSettings& settings);
   // Another folder's experiments, scenarios and invocations.
   void add(const Manifest& other);

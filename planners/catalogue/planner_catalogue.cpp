@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "planners/catalogue/plugin_loader.h"
 #include "planners/drrt/drrt.h"
 #include "planners/epn/epn.h"
 #include "planners/mprrt/mprrt.h"
@@ -39,7 +40,7 @@ const PlannerDescription* find_planner(std::string_view name) {
   const auto& catalogue = planner_catalogue();
   const auto found = std::find_if(catalogue.begin(), catalogue.end(),
                                   [name](const PlannerDescription& planner) { return planner.name == name; });
-  return found == catalogue.end() ? nullptr : &*found;
+  return found == catalogue.end() ? find_plugin_planner(name) : &*found;
 }
 
 std::vector<std::string> planner_names() {
@@ -48,6 +49,7 @@ std::vector<std::string> planner_names() {
 #ifdef REPLAN_WITH_OMPL
   for (std::string& name : ompl_planner_names()) names.push_back(std::move(name));
 #endif
+  for (std::string& name : plugin_planner_names()) names.push_back(std::move(name));
   return names;
 }
 

@@ -28,6 +28,7 @@ struct PlannerDescription {
   std::string summary;
   std::vector<ParameterDeclaration> parameters;
   std::function<std::unique_ptr<Planner>(PlannerSetup)> make;
+  std::string citation = {};  // the paper it follows, when it follows one (`replan describe`)
 };
 
 }  // namespace replan::planners
