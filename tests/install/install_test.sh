@@ -13,6 +13,17 @@ scratch=$(mktemp -d "${TMPDIR:-/tmp}/replan-install.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 step() { echo "install_test: $*"; }
 fail() { echo "install_test: FAILED: $*" >&2; exit 1; }
+# Runs a command with the source tree hidden behind an empty folder (a private mount
+# namespace), where the system allows it.
+without_source_tree() {
+  if [[ $scratch != "$source_tree"/* ]] && unshare -rm true 2>/dev/null; then
+    mkdir -p "$scratch/empty"
+    unshare -rm sh -c 'mount --bind "$1" "$2" && shift 2 && exec "$@"' sh "$scratch/empty" "$source_tree" "$@"
+  else
+    echo "install_test: (the source tree stays visible: no private mount namespace here)"
+    "$@"
+  fi
+}
 
 if [[ $# -ge 1 ]]; then
   build=$1
@@ -74,7 +85,7 @@ replan=$prefix/bin/replan
 cd "$scratch"
 
 step "the moved program finds its data beside itself"
-"$replan" report --help | grep -q -- "--thesis-reference TEXT=$prefix/share/replan/data/reference" ||
+without_source_tree "$replan" report --help | grep -q -- "--thesis-reference TEXT=$prefix/share/replan/data/reference" ||
   fail "replan report does not default to the moved prefix's data"
 
 step "the plugin's planner is listed and described"
@@ -109,11 +120,11 @@ runs = 2
 TOML
 "$replan" experiment "$scratch/experiment/mixed.toml" --out "$scratch/out" --jobs 2 2>/dev/null
 grep -q 'hash = "fnv1a64:' "$scratch/out/manifest.toml" || fail "the manifest lacks the plugin's hash"
-"$replan" report "$scratch/out" >/dev/null
+without_source_tree "$replan" report "$scratch/out" >/dev/null
 for planner in straight-line rrt-connect; do
   grep -q "$planner" "$scratch/out/summary.md" || fail "the report does not name $planner"
 done
-"$replan" --plugin "$plugin" figures "$scratch/out" 2>/dev/null
+without_source_tree "$replan" --plugin "$plugin" figures "$scratch/out" 2>/dev/null
 compgen -G "$scratch/out/figures/*.svg" >/dev/null || fail "replan figures wrote no figure"
 grep -q straight-line "$scratch"/out/figures/*.svg || fail "the figures do not show straight-line"
 
