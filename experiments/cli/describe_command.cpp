@@ -30,12 +30,19 @@ std::string default_text(const planners::ParameterDeclaration& parameter) {
 }  // namespace
 
 void run_describe(const std::string& name, std::ostream& out) {
-  const planners::PlannerDescription* planner = planners::find_planner(name);
+  const auto suggestion = [&name] {
+    const auto closest = closest_name(name, planners::planner_names());
+    return closest ? "; did you mean '" + *closest + "'?" : std::string();
+  };
+  const planners::PlannerDescription* planner = nullptr;
+  try {
+    planner = planners::find_planner(name);
+  } catch (const std::invalid_argument& unavailable) {  // an ompl: name OMPL does not offer here
+    throw std::invalid_argument(unavailable.what() + suggestion());
+  }
   if (!planner) {
-    std::string problem = "no planner named '" + name + "'";
-    if (const auto closest = closest_name(name, planners::planner_names()))
-      problem += "; did you mean '" + *closest + "'?";
-    throw std::invalid_argument(problem + " (replan list-planners lists them)");
+    throw std::invalid_argument("no planner named '" + name + "'" + suggestion() +
+                                " (replan list-planners lists them)");
   }
   out << planner->name << ": " << planner->summary << '\n';
   if (!planner->citation.empty()) out << "citation: " << planner->citation << '\n';

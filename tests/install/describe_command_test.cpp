@@ -39,4 +39,7 @@ TEST_CASE("describe refuses an unknown planner with the nearest name", "[describ
   std::ostringstream out;
   CHECK_THROWS_WITH(run_describe("mutlistage", out), Catch::Contains("did you mean 'multistage'?"));
   CHECK_THROWS_WITH(run_describe("voronoi", out), !Catch::Contains("did you mean"));
+#ifdef REPLAN_WITH_OMPL
+  CHECK_THROWS_WITH(run_describe("ompl:RRTConect", out), Catch::EndsWith("did you mean 'ompl:RRTConnect'?"));
+#endif
 }
