@@ -52,13 +52,8 @@ class PluginLoad {
     if (registry.planners().empty()) fail("registers no planner");
     LoadedPlugin plugin{file_, file_content_hash(file_), {}};
     for (const PlannerDescription& planner : registry.planners()) {
-      bool known = false;
-      try {
-        known = find_planner(planner.name) != nullptr;
-      } catch (const std::invalid_argument&) {  // cannot happen: the registry refuses ompl: names
-        known = true;
-      }
-      if (known) fail("registers planner '" + planner.name + "', a name replan already has");
+      // The registry refused ompl: names, the only ones find_planner throws for.
+      if (find_planner(planner.name)) fail("registers planner '" + planner.name + "', a name replan already has");
       plugin.planners.push_back(planner.name);
     }
     std::ranges::move(registry.planners(), std::back_inserter(registered_planners()));

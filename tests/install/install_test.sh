@@ -108,6 +108,14 @@ fi
 grep -q "plugin $broken: built for plugin interface version 2, but this replan has version 1" \
   "$scratch/refused.txt" || fail "unclear refusal: $(cat "$scratch/refused.txt")"
 
+step "a second plugin with a planner name replan has is refused"
+cp "$plugin" "$scratch/libsame_names.so"
+if "$replan" --plugin "$plugin" --plugin "$scratch/libsame_names.so" list-planners 2>"$scratch/refused.txt" >/dev/null; then
+  fail "two plugins registered straight-line"
+fi
+grep -q "libsame_names.so: registers planner 'straight-line', a name replan already has" "$scratch/refused.txt" ||
+  fail "unclear refusal: $(cat "$scratch/refused.txt")"
+
 step "an experiment mixing the plugin with rrt-connect"
 mkdir -p "$scratch/experiment"
 cp "$plugin" "$scratch/experiment/libstraight_line.so"
