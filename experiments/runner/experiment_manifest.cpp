@@ -256,7 +256,8 @@ void check_plugins(ScenarioSettings& recorded, const ScenarioSettings& now, cons
     return plugin == settings.plugins.end() ? "built in"
                                             : "plugin " + plugin->second.file + " with hash " + plugin->second.hash;
   };
-  for (const auto& [planner, parameters] : now.planners) {
+  for (const auto& run : now.planners) {
+    const std::string& planner = run.first;
     if (!recorded.planners.contains(planner)) {
       if (const auto plugin = now.plugins.find(planner); plugin != now.plugins.end()) {
         recorded.plugins[planner] = plugin->second;
@@ -267,8 +268,9 @@ void check_plugins(ScenarioSettings& recorded, const ScenarioSettings& now, cons
     const auto after = now.plugins.find(planner);
     const bool same = (before == recorded.plugins.end()) == (after == now.plugins.end()) &&
                       (after == now.plugins.end() || before->second.hash == after->second.hash);
-    if (!same)
+    if (!same) {
       throw conflict("planner " + planner + " was " + origin(recorded, planner) + ", now " + origin(now, planner));
+    }
   }
 }
 

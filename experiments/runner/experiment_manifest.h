@@ -1,8 +1,8 @@
 // manifest.toml, the description an output folder keeps of itself: the experiment files
-// as run, every setting of every scenario (defaults included) and of every planner in it,
-// and each invocation that wrote the folder (program version, compiler, machine, start
-// and end time). A resumed experiment or a merge checks that the runs it adds were made
-// with the same settings as those already there.
+// as run, every setting of every scenario (defaults included) and of every planner in it
+// (with the file and content hash of a plugin's planner), and each invocation that wrote
+// the folder (program version, compiler, machine, start and end time). A resumed experiment or a merge checks that the
+// runs it adds were made with the same settings as those already there.
 #pragma once
 
 #include <cstddef>
