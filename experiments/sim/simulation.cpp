@@ -131,6 +131,7 @@ RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescript
                                           : planners::Budget::of_wall_clock(wall_budget);
       planning->plan(context, budget);
       record.planning_cpu_seconds += thread_cpu_seconds() - cpu_before;
+      if (outputs.tick_work && scenario.clock == ClockMode::work) outputs.tick_work->push_back(budget.spent());
       world.forget_changes();
       if (scenario.clock == ClockMode::wall_clock) {
         const double overrun = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_before).count() /

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <ostream>
+#include <vector>
 
 #include "experiments/scenario/scenario.h"
 #include "experiments/sim/run_picture.h"
@@ -16,6 +17,8 @@ struct RunOutputs {
   std::ostream* trace = nullptr;  // one CSV row a tick
   RunPicture* picture = nullptr;  // filled at the end; its map pointer stays valid with `map`
   geometry::Map* map = nullptr;   // receives the true map the picture draws
+  // Work mode: what each plan() call spent of its budget (C.C. + N.N.), one a planning tick.
+  std::vector<double>* tick_work = nullptr;
 };
 
 // A run is determined by (scenario, planner, run index). Throws ScenarioError for a
