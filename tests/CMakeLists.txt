@@ -65,6 +65,11 @@ set_tests_properties(cli_verify_collision_fails PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli_verify_free_path COMMAND replan verify --map data/maps/office.rmap --path tests/data/paths/free.path
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_verify_free_path PROPERTIES PASS_REGULAR_EXPRESSION "^free: all 2 segments")
+add_test(NAME cli_conform_passes COMMAND replan conform rrt-connect)
+set_tests_properties(cli_conform_passes PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL")
+add_cli_failure(conform_unknown_planner "no planner named 'rrt-magic'" conform rrt-magic)
+add_test(NAME cli_conform_unknown_planner_status COMMAND sh -c "\"$0\" conform rrt-magic 2>/dev/null; test $? -eq 2"
+                                                        $<TARGET_FILE:replan>)
 if(OMPL_FOUND)
   add_cli_failure(ompl_unknown_planner "no OMPL planner named 'ompl:RRTMagic'"
                   run data/scenarios/static-map1.toml --planner ompl:RRTMagic)

@@ -6,6 +6,7 @@
 
 #include "experiments/cli/bench_command.h"
 #include "experiments/cli/collide_command.h"
+#include "experiments/cli/conform_command.h"
 #include "experiments/cli/run_command.h"
 #include "experiments/cli/verify_command.h"
 #include "experiments/report/figures.h"
@@ -194,6 +195,19 @@ void add_bench(CLI::App& app, replan::experiments::BenchOptions& options) {
   bench->callback([&options] { replan::experiments::run_bench(options, std::cout); });
 }
 
+void add_conform(CLI::App& app, replan::experiments::ConformOptions& options) {
+  CLI::App* conform = app.add_subcommand(
+      "conform", "Check a planner: defaults, certified static paths, determinism, work per tick, closed-loop runs");
+  conform->add_option("planner", options.planner, "Planner name (see list-planners)")->required();
+  // The bundled scenario files sit beside the bundled experiment files.
+  options.scenarios = std::filesystem::path(REPLAN_EXPERIMENTS_DIR).parent_path() / "scenarios";
+  conform->callback([&options] {
+    if (const int status = replan::experiments::run_conform(options, std::cout, std::cerr)) {
+      throw CLI::RuntimeError(status);
+    }
+  });
+}
+
 void add_export_ompl(CLI::App& app, std::filesystem::path& folder, std::filesystem::path& out) {
   CLI::App* export_ompl = app.add_subcommand(
       "export-ompl", "Write DIR/runs.csv as OMPL benchmark logs, one a scenario, for ompl_benchmark_statistics");
@@ -243,6 +257,8 @@ int main(int argc, char** argv) {
   add_verify(app, verify_options);
   replan::experiments::BenchOptions bench_options;
   add_bench(app, bench_options);
+  replan::experiments::ConformOptions conform_options;
+  add_conform(app, conform_options);
   std::filesystem::path export_folder, export_out;
   add_export_ompl(app, export_folder, export_out);
   add_listings(app);
