@@ -1,6 +1,8 @@
 #include "experiments/runner/conformance.h"
 
 #include <catch2/catch.hpp>
+#include <cstdlib>
+#include <functional>
 #include <random>
 #include <set>
 
@@ -103,23 +105,31 @@ PlannerDescription unseeded() {
   return planner;
 }
 
-// rrt-connect that, once its budget is spent, does as much work again. It holds the robot
-// still (the path it offers is rrt-connect's, which the robot would leave behind).
-class BudgetIgnoring final : public Planner {
+// rrt-connect holding the robot still (the path it offers is rrt-connect's, which the
+// robot would leave behind), and doing something more after each plan().
+class HeldRrtConnect final : public Planner {
  public:
-  explicit BudgetIgnoring(PlannerSetup setup) : planner_(rrt_connect().make(std::move(setup))) {}
+  using After = std::function<void(const PlanningContext&, const Budget&)>;
+  HeldRrtConnect(PlannerSetup setup, After after)
+      : planner_(rrt_connect().make(std::move(setup))), after_(std::move(after)) {}
   void plan(const PlanningContext& context, const Budget& budget) override {
     planner_->plan(context, budget);
     path_ = planner_->path();
-    const double given = budget.spent();
-    while (budget.spent() < 2 * given) static_cast<void>(context.known.is_free(context.goal));
+    after_(context, budget);
   }
   bool may_advance() const override { return false; }
   void append_tree_edges(std::vector<replan::geometry::Segment>&) const override {}
 
  private:
   std::unique_ptr<Planner> planner_;
+  After after_;
 };
+
+PlannerDescription held_rrt_connect(const std::string& name, const HeldRrtConnect::After& after) {
+  return {name, "rrt-connect, the robot held", {}, [after](PlannerSetup setup) {
+            return std::make_unique<HeldRrtConnect>(std::move(setup), after);
+          }};
+}
 
 // Offers the straight line to the goal, through whatever lies between.
 class ThroughWalls final : public Planner {
@@ -164,10 +174,22 @@ TEST_CASE("a planner that breaks one rule fails that check alone", "[conformance
     CHECK_FALSE(oracle_certifies(result.offered_paths.front()));
   }
   SECTION("work beyond the budget") {
-    const PlannerDescription planner{"budget-ignoring", "works on past its budget", {}, [](PlannerSetup setup) {
-                                       return std::make_unique<BudgetIgnoring>(std::move(setup));
-                                     }};
+    // Once its budget is spent, as much work again.
+    const auto planner = held_rrt_connect("budget-ignoring", [](const PlanningContext& context, const Budget& budget) {
+      const double given = budget.spent();
+      while (budget.spent() < 2 * given) static_cast<void>(context.known.is_free(context.goal));
+    });
     CHECK(failed(check_conformance(planner, scenarios())) == std::vector<std::string>{"work-per-tick"});
+  }
+  SECTION("a crash in a closed-loop run") {
+    // The process ends a second into a run, as a sanitizer's report ends it (the static
+    // check's clock stands at 0).
+    const auto planner = held_rrt_connect("crashing", [](const PlanningContext& context, const Budget&) {
+      if (context.now > 1) std::_Exit(3);
+    });
+    const ConformanceResult result = check_conformance(planner, scenarios());
+    CHECK(failed(result) == std::vector<std::string>{"closed-loop"});
+    CHECK(result.checks.back().detail == "dynamic-map1 crashed: exited with status 3");
   }
   SECTION("a random source outside the run's seed") {
     CHECK(failed(check_conformance(unseeded(), scenarios())) == std::vector<std::string>{"deterministic"});
