@@ -35,8 +35,8 @@ const std::filesystem::path& scenarios() {
 // 1.5.2); every other planner, replan's own and OMPL's, must pass every check.
 const std::set<std::string>& left_out() {
   static const std::set<std::string> names{
-      // Fail a check: a tick over its budget by 64 % and 107 % (a rewiring step between
-      // two polls of the termination condition).
+      // A tick over its budget by 64 % and 107 %: more work between two polls of the
+      // termination condition than the quarter a last step may take.
       "ompl:RRTXstatic",
       "ompl:RRTsharp",
       // A path on half of the static seeds only.
@@ -144,6 +144,10 @@ class ThroughWalls final : public Planner {
 TEST_CASE("every planner of the catalogue passes every conformance check", "[conformance]") {
   for (const std::string& name : replan::planners::planner_names()) {
     if (left_out().contains(name)) continue;
+#ifdef REPLAN_SANITIZED_TESTS
+    // Ten to fifty times slower, OMPL's would take minutes; their own tests run there.
+    if (name.starts_with("ompl:")) continue;
+#endif
     DYNAMIC_SECTION(name) {
       const ConformanceResult result = check_conformance(*replan::planners::find_planner(name), scenarios());
       REQUIRE(result.checks.size() == 5);
