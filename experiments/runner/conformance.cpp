@@ -25,9 +25,10 @@ constexpr int static_seeds = 3;
 // Ticks the robot is held at the start: 5 simulated seconds at the default 20 ticks a second,
 // several times what the thesis's RRT-Connect needs on either map.
 constexpr int static_ticks = 100;
-// Simulated seconds of each closed-loop run: enough for the robot to meet moving obstacles
-// and to sense hidden ones, short enough to keep the suite quick.
-constexpr double closed_loop_seconds = 5;
+// Simulated seconds of each closed-loop run: enough for the robot to meet moving obstacles,
+// to sense hidden ones and, for the quicker planners, to reach map 1's goal (6.2 s away
+// at full speed), short enough to keep the suite quick.
+constexpr double closed_loop_seconds = 8;
 // Wall-clock seconds a closed-loop run may take before it counts as hung: the catalogue's
 // planners need well under one, OMPL's slowest a few.
 constexpr int closed_loop_wall_seconds = 60;
