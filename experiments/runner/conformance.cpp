@@ -23,7 +23,7 @@ namespace {
 // Seeds per thesis map in the static check: a majority of three tolerates one unlucky seed.
 constexpr int static_seeds = 3;
 // Ticks the robot is held at the start: 5 simulated seconds at the default 20 ticks a second,
-// several times what the thesis's RRT-Connect needs on either map.
+// in which every planner of the catalogue offered a path on 30 seeds of each map out of 30.
 constexpr int static_ticks = 100;
 // Simulated seconds of each closed-loop run: enough for the robot to meet moving obstacles,
 // to sense hidden ones and, for the quicker planners, to reach map 1's goal (6.2 s away
