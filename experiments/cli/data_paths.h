@@ -1,6 +1,7 @@
 // Where the files `replan` reads at run time are: the thesis's numbers, the plot scripts,
-// the paper's sources and the bundled experiment files. They sit under one root laid out
-// as the source tree is (data/reference, experiments/report/plots, paper, data/experiments).
+// the paper's sources, the bundled experiment and scenario files. They sit under one root
+// laid out as the source tree is (data/reference, experiments/report/plots, paper,
+// data/experiments, data/scenarios).
 #pragma once
 
 #include <filesystem>
@@ -13,6 +14,7 @@ struct DataPaths {
   std::filesystem::path plots() const { return root / "experiments" / "report" / "plots"; }
   std::filesystem::path paper() const { return root / "paper"; }
   std::filesystem::path experiments() const { return root / "data" / "experiments"; }
+  std::filesystem::path scenarios() const { return root / "data" / "scenarios"; }
 };
 
 // The root is, first found: $REPLAN_DATA_DIR; PREFIX/share/replan for a program installed

@@ -93,13 +93,8 @@ step "the plugin's planner is listed and described"
 "$replan" describe straight-line --plugin "$plugin" | grep -q "^straight-line: drives straight" ||
   fail "describe straight-line"
 
-# The conform command is newer than this test; without it the step is skipped.
-if "$replan" --help | grep -qE '^ +conform '; then
-  step "conformance"
-  "$replan" --plugin "$plugin" conform straight-line || fail "replan conform straight-line"
-else
-  step "skipped conformance: this replan has no conform command"
-fi
+step "conformance"
+"$replan" --plugin "$plugin" conform straight-line || fail "replan conform straight-line"
 
 step "the broken plugin is refused"
 if "$replan" --plugin "$broken" list-planners 2>"$scratch/refused.txt"; then
