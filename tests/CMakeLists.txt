@@ -113,3 +113,7 @@ add_cli_failure(describe_misspelt "no planner named 'mutlistage'; did you mean '
 # Install into a fresh prefix, build the example against it alone, and use it there.
 add_test(NAME install_and_plugin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install_and_plugin PROPERTIES TIMEOUT 900)
+# The Slurm recipe of experiments/slurm/ on a single-node Slurm the script starts; it
+# starts daemons, so it runs alone, and only as root (skipped otherwise).
+add_test(NAME slurm_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(slurm_array PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
