@@ -19,6 +19,7 @@
 #include "geometry/collision/penetration.h"
 #include "geometry/maps/map_reader.h"
 #include "geometry/maps/movingai_map_reader.h"
+#include "planners/catalogue/make_planner.h"
 #include "planners/catalogue/planner_catalogue.h"
 
 namespace replan::experiments {
@@ -125,11 +126,6 @@ RaceRun race(const Problem& problem, const Contender& contender, const planners:
   const geometry::CollisionChecker known =
       geometry::make_collision_checker(problem.map, geometry::HiddenObstacles::included);
   geometry::LookupCounter lookups;
-  planners::PlannerSetup setup;
-  setup.nearest_neighbors = problem.scenario.nearest_neighbors;
-  setup.lookups = &lookups;
-  setup.random = Random::stream({problem.scenario.seed, static_cast<std::uint64_t>(seed), 0xbe7c4});
-  setup.parameters = parameters;
   const planners::WorldChanges no_changes;
   const planners::PlanningContext context{problem.start, problem.goal, known, no_changes, 0};
 
@@ -138,7 +134,9 @@ RaceRun race(const Problem& problem, const Contender& contender, const planners:
   const auto started = std::chrono::steady_clock::now();
   const auto deadline = started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                       std::chrono::duration<double>(timeout_seconds));
-  const std::unique_ptr<planners::Planner> planner = contender.planner->make(std::move(setup));
+  const std::unique_ptr<planners::Planner> planner = planners::make_planner(
+      *contender.planner, Random::stream({problem.scenario.seed, static_cast<std::uint64_t>(seed), 0xbe7c4}), lookups,
+      parameters, problem.scenario.nearest_neighbors);
   while (!reaches_goal(planner->path(), problem.start, problem.goal) && std::chrono::steady_clock::now() < deadline) {
     planner->plan(context, planners::Budget::of_wall_clock(deadline - std::chrono::steady_clock::now()));
   }

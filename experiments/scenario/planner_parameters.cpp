@@ -1,14 +1,13 @@
 #include "experiments/scenario/planner_parameters.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include "experiments/scenario/scenario_error.h"
-#include "geometry/base/number_text.h"
+#include "planners/core/parameter_check.h"
 
 namespace replan::experiments {
 namespace {
 
+// The setting as a number: a choice's index, a boolean's 0 or 1; checked as make_planner
+// checks its overrides (planners/core/parameter_check.h).
 double numeric_value(const Scenario& scenario, const std::string& name, const ParameterSetting& setting,
                      const planners::ParameterDeclaration& declaration) {
   const auto fail = [&](const std::string& problem) {
@@ -16,13 +15,9 @@ double numeric_value(const Scenario& scenario, const std::string& name, const Pa
   };
   if (!declaration.choices.empty()) {
     const auto* text = std::get_if<std::string>(&setting.value);
-    const auto chosen = text ? std::ranges::find(declaration.choices, *text) : declaration.choices.end();
-    if (chosen == declaration.choices.end()) {
-      std::string names;
-      for (const std::string& choice : declaration.choices) names += (names.empty() ? "\"" : ", \"") + choice + '"';
-      fail("must be one of " + names);
-    }
-    return static_cast<double>(chosen - declaration.choices.begin());
+    const auto chosen = text ? planners::choice_value(declaration, *text) : std::nullopt;
+    if (!chosen) fail(planners::choices_problem(declaration));
+    return *chosen;
   }
   double value = 0;
   if (const auto* integer = std::get_if<std::int64_t>(&setting.value)) {
@@ -35,9 +30,7 @@ double numeric_value(const Scenario& scenario, const std::string& name, const Pa
   } else {
     fail("must be a number");
   }
-  if (!std::isfinite(value) || value < declaration.min || value > declaration.max) {
-    fail("must lie in [" + number_text(declaration.min) + ", " + number_text(declaration.max) + "]");
-  }
+  if (const auto problem = planners::value_problem(declaration, value)) fail(*problem);
   return value;
 }
 
@@ -45,16 +38,13 @@ double numeric_value(const Scenario& scenario, const std::string& name, const Pa
 
 planners::ParameterValues resolve_planner_parameters(const Scenario& scenario,
                                                      const planners::PlannerDescription& planner) {
-  planners::ParameterValues values;
-  for (const auto& declaration : planner.parameters) values[declaration.name] = declaration.default_value;
+  planners::ParameterValues values = planners::checked_parameters(planner, {});
   const auto settings = scenario.planner_parameters.find(planner.name);
   if (settings == scenario.planner_parameters.end()) return values;
   for (const auto& [name, setting] : settings->second) {
-    const auto declaration = std::find_if(planner.parameters.begin(), planner.parameters.end(),
-                                          [&name](const auto& candidate) { return candidate.name == name; });
-    if (declaration == planner.parameters.end()) {
-      throw ScenarioError(scenario.source.string(), setting.line,
-                          "planner '" + planner.name + "' has no parameter '" + name + "'");
+    const planners::ParameterDeclaration* declaration = planners::find_parameter(planner, name);
+    if (!declaration) {
+      throw ScenarioError(scenario.source.string(), setting.line, planners::unknown_parameter(planner, name));
     }
     values[name] = numeric_value(scenario, name, setting, *declaration);
   }
@@ -71,8 +61,10 @@ void check_planner_names(const Scenario& scenario) {
     }
     std::string known;
     for (const auto& planner : planners::planner_catalogue()) known += " " + planner.name;
+    const auto meant = planners::closest_name(name, planners::planner_names());
     throw ScenarioError(scenario.source.string(), line,
-                        "[planners." + name + "] names no planner; registered:" + known);
+                        "[planners." + name + "] names no planner" + (meant ? "; did you mean '" + *meant + "'?" : "") +
+                            "; registered:" + known);
   }
 }
 

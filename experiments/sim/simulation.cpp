@@ -13,6 +13,7 @@
 #include "geometry/base/number_text.h"
 #include "geometry/collision/map_collision_checker.h"
 #include "geometry/maps/map_reader.h"
+#include "planners/catalogue/make_planner.h"
 
 namespace replan::experiments {
 namespace {
@@ -85,12 +86,9 @@ RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescript
   World world(scenario, map, std::move(starts), world_random);
 
   geometry::LookupCounter lookups;
-  planners::PlannerSetup setup;
-  setup.nearest_neighbors = scenario.nearest_neighbors;
-  setup.lookups = &lookups;
-  setup.random = Random::stream({scenario.seed, run_key, planner_stream, name_key(planner.name)});
-  setup.parameters = parameters;
-  const std::unique_ptr<planners::Planner> planning = planner.make(std::move(setup));
+  const std::unique_ptr<planners::Planner> planning =
+      planners::make_planner(planner, Random::stream({scenario.seed, run_key, planner_stream, name_key(planner.name)}),
+                             lookups, parameters, scenario.nearest_neighbors);
 
   RunRecord record;
   record.scenario = scenario.name;

@@ -19,12 +19,13 @@ namespace replan::planners {
 // Parameter values by name, already checked against the planner's declarations.
 using ParameterValues = std::map<std::string, double, std::less<>>;
 
-// What every planner is built from.
+// What every planner is built from; make_planner (planners/catalogue/make_planner.h) is the
+// one place that builds it.
 struct PlannerSetup {
-  geometry::NearestNeighborsKind nearest_neighbors = geometry::NearestNeighborsKind::logarithmic;
-  geometry::LookupCounter* lookups = nullptr;  // the run's N.N. counter, shared by all indices
-  Random random{0};                            // the planner's own stream
-  ParameterValues parameters;                  // every declared parameter, defaults filled in
+  geometry::NearestNeighborsKind nearest_neighbors;
+  geometry::LookupCounter& lookups;  // the run's N.N. counter, shared by all indices
+  Random random;                     // the planner's own stream
+  ParameterValues parameters;        // every declared parameter, defaults filled in, checked
 };
 
 class Planner {

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "planners/core/extend.h"
+#include "planners/core/parameter_table.h"
 #include "planners/core/sampling.h"
 
 namespace replan::planners {
@@ -24,30 +25,35 @@ std::vector<geometry::Point> points_of(const RrtTree& tree, const std::vector<st
   return points;
 }
 
-std::vector<ParameterDeclaration> drrt_parameters() {
-  return {
-      {"waypoint_probability", 0.4, 0, 1, false,
-       "probability of sampling in the vicinity of a recently trimmed point rather than uniformly: 0.4, as "
-       "tuned by Ferguson et al. 2006 and kept by the thesis (§4.2)"},
-      {"vicinity_radius", 25, 1, 800, false,
-       "half-side of the square around a trimmed point where such samples fall, which neither source gives: 25 "
-       "units, two and a half robot widths, room to step round an obstacle the robot's size (10 to 100 measured "
-       "alike on the thesis's dynamic maps)"},
-      {"trimmed_cache_size", 200, 1, 1000000, true,
-       "capacity of ERRT's waypoint cache holding the trimmed points, replaced at random when full, which neither "
-       "source gives: 200, about what is trimmed from one joining of the trees to the next on the thesis's dynamic "
-       "maps (medians 111 and 254 points; 50 to unbounded measured alike)"},
-  };
+const ParameterTable<DrrtParameters>& drrt_parameter_table() {
+  using Table = ParameterTable<DrrtParameters>;
+  static const Table table({
+      Table::number(
+          "waypoint_probability", 0, 1, [](auto& s) -> auto& { return s.waypoint_probability; },
+          "probability of sampling in the vicinity of a recently trimmed point rather than uniformly: 0.4, as "
+          "tuned by Ferguson et al. 2006 and kept by the thesis (§4.2)"),
+      Table::number(
+          "vicinity_radius", 1, 800, [](auto& s) -> auto& { return s.vicinity_radius; },
+          "half-side of the square around a trimmed point where such samples fall, which neither source gives: 25 "
+          "units, two and a half robot widths, room to step round an obstacle the robot's size (10 to 100 measured "
+          "alike on the thesis's dynamic maps)"),
+      Table::integer(
+          "trimmed_cache_size", 1, 1000000, [](auto& s) -> auto& { return s.trimmed_cache_size; },
+          "capacity of ERRT's waypoint cache holding the trimmed points, replaced at random when full, which neither "
+          "source gives: 200, about what is trimmed from one joining of the trees to the next on the thesis's dynamic "
+          "maps (medians 111 and 254 points; 50 to unbounded measured alike)"),
+  });
+  return table;
 }
 
 }  // namespace
 
-Drrt::Drrt(PlannerSetup setup, DrrtAdvance advance)
+Drrt::Drrt(PlannerSetup setup, const DrrtParameters& parameters, DrrtAdvance advance)
     : setup_(std::move(setup)),
       advance_(advance),
-      waypoint_probability_(setup_.parameters.at("waypoint_probability")),
-      vicinity_radius_(setup_.parameters.at("vicinity_radius")),
-      cache_size_(static_cast<std::size_t>(setup_.parameters.at("trimmed_cache_size"))),
+      waypoint_probability_(parameters.waypoint_probability),
+      vicinity_radius_(parameters.vicinity_radius),
+      cache_size_(parameters.trimmed_cache_size),
       trimmed_points_(cache_size_) {}
 
 void Drrt::plan(const PlanningContext& context, const Budget& budget) {
@@ -173,17 +179,16 @@ PlannerDescription drrt_adv_description() {
   return {"drrt-adv",
           "DRRT (Ferguson et al. 2006): trims a goal-rooted tree where changes cut it and regrows it near the cuts; "
           "drives towards the goal while the trees are apart",
-          drrt_parameters(),
-          [](PlannerSetup setup) { return std::make_unique<Drrt>(std::move(setup), DrrtAdvance::while_disconnected); }};
+          drrt_parameter_table().declarations(),
+          planner_factory<Drrt>(drrt_parameter_table(), DrrtAdvance::while_disconnected)};
 }
 
 PlannerDescription drrt_noadv_description() {
   return {"drrt-noadv",
           "DRRT (Ferguson et al. 2006): trims a goal-rooted tree where changes cut it and regrows it near the cuts; "
           "drives only while the trees are joined",
-          drrt_parameters(), [](PlannerSetup setup) {
-            return std::make_unique<Drrt>(std::move(setup), DrrtAdvance::only_when_connected);
-          }};
+          drrt_parameter_table().declarations(),
+          planner_factory<Drrt>(drrt_parameter_table(), DrrtAdvance::only_when_connected)};
 }
 
 }  // namespace replan::planners

@@ -45,12 +45,18 @@
 
 namespace replan::planners {
 
+struct DrrtParameters {
+  double waypoint_probability = 0.4;
+  double vicinity_radius = 25;
+  std::size_t trimmed_cache_size = 200;
+};
+
 // Does the robot drive while the trees are apart (thesis §4.2, point 4)?
 enum class DrrtAdvance { while_disconnected, only_when_connected };
 
 class Drrt final : public Planner {
  public:
-  Drrt(PlannerSetup setup, DrrtAdvance advance);
+  Drrt(PlannerSetup setup, const DrrtParameters& parameters, DrrtAdvance advance);
 
   void plan(const PlanningContext& context, const Budget& budget) override;
   bool may_advance() const override;
@@ -60,7 +66,7 @@ class Drrt final : public Planner {
   // A tree with its edges filed for invalidation.
   struct TrimmableTree {
     TrimmableTree(geometry::Point root, const PlannerSetup& setup, const geometry::Box& domain)
-        : tree(root, setup.nearest_neighbors, *setup.lookups), edges(domain) {}
+        : tree(root, setup.nearest_neighbors, setup.lookups), edges(domain) {}
     RrtTree tree;
     BranchTrimmer edges;
   };

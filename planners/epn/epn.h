@@ -36,6 +36,7 @@
 
 #include "planners/core/planner.h"
 #include "planners/core/planner_description.h"
+#include "planners/epn/epn_parameters.h"
 #include "planners/epn/epn_population.h"
 
 namespace replan::planners {
@@ -49,9 +50,8 @@ struct EpnSettings {
   std::optional<std::size_t> restart_after;
 };
 
-// The parameters `epn` and `rrt-epn` share, and the settings they give.
-std::vector<ParameterDeclaration> epn_parameter_declarations();
-EpnSettings epn_settings(const ParameterValues& parameters);
+// The settings the parameters `epn` and `rrt-epn` share give.
+EpnSettings epn_settings(const EpnParameters& parameters);
 
 // EP/N's navigation over a population, for `epn` and `rrt-epn`.
 class EpnNavigator {
@@ -105,10 +105,14 @@ class EpnNavigator {
   std::uint64_t restarts_ = 0;
 };
 
+struct EpnPlannerParameters : EpnParameters {
+  std::size_t restart_after = 5000;
+};
+
 // The planner `epn`.
 class EvolutionaryPlannerNavigator final : public Planner {
  public:
-  explicit EvolutionaryPlannerNavigator(PlannerSetup setup);
+  EvolutionaryPlannerNavigator(PlannerSetup setup, const EpnPlannerParameters& parameters);
 
   void plan(const PlanningContext& context, const Budget& budget) override;
   bool may_advance() const override { return path_.size() > 1; }

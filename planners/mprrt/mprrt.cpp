@@ -7,14 +7,11 @@
 
 #include "geometry/exact/box_ops.h"
 #include "planners/core/extend.h"
+#include "planners/core/parameter_table.h"
 #include "planners/core/sampling.h"
 
 namespace replan::planners {
 namespace {
-
-constexpr const char* forest_probability_name = "forest_probability";
-constexpr const char* forest_size_name = "forest_size";
-constexpr const char* min_saved_tree_size_name = "min_saved_tree_size";
 
 // Where an edge free at the last tick may be blocked now: what moved or appeared,
 // inflated by the robot's half-size as the checker inflates obstacles.
@@ -64,23 +61,18 @@ std::size_t grafted_id(const std::vector<GraftedNode>& grafted, std::size_t sour
       ->target;
 }
 
-std::size_t parameter_count(const ParameterValues& parameters, const char* name) {
-  return static_cast<std::size_t>(parameters.at(name));
-}
-
 }  // namespace
 
-MpRrt::MpRrt(PlannerSetup setup, AdvanceWhile advance)
+MpRrt::MpRrt(PlannerSetup setup, const MpRrtParameters& parameters, AdvanceWhile advance)
     : setup_(std::move(setup)),
       advance_(advance),
-      forest_probability_(setup_.parameters.at(forest_probability_name)),
-      forest_(parameter_count(setup_.parameters, forest_size_name),
-              parameter_count(setup_.parameters, min_saved_tree_size_name), *setup_.lookups) {}
+      forest_probability_(parameters.forest_probability),
+      forest_(parameters.forest_size, parameters.min_saved_tree_size, setup_.lookups) {}
 
 void MpRrt::plan(const PlanningContext& context, const Budget& budget) {
   if (!start_tree_) {
-    start_tree_.emplace(context.robot, setup_.nearest_neighbors, *setup_.lookups);
-    goal_tree_.emplace(context.goal, setup_.nearest_neighbors, *setup_.lookups);
+    start_tree_.emplace(context.robot, setup_.nearest_neighbors, setup_.lookups);
+    goal_tree_.emplace(context.goal, setup_.nearest_neighbors, setup_.lookups);
     ++restarts_;
   } else {
     prune(context, prepend(context.robot));
@@ -142,7 +134,7 @@ void MpRrt::prune(const PlanningContext& context, std::size_t new_edge_child) {
       forest_.save(*start_tree_, head);
       return;
     }
-    RrtTree piece(start_tree_->point(head), setup_.nearest_neighbors, *setup_.lookups);
+    RrtTree piece(start_tree_->point(head), setup_.nearest_neighbors, setup_.lookups);
     const std::vector<GraftedNode> grafted = graft_subtree(piece, piece.root(), *start_tree_, head);
     piece.reroot(grafted_id(grafted, *goal_node_));
     goal_tree_ = std::move(piece);
@@ -212,23 +204,28 @@ void MpRrt::append_tree_edges(std::vector<geometry::Segment>& out) const {
 
 namespace {
 
-std::vector<ParameterDeclaration> mprrt_parameters() {
-  return {
-      {forest_probability_name, 0.1, 0, 1, false,
-       "chance that a sample is the root of a forest tree rather than a uniform one: 0.1, Zucker et al.'s value, "
-       "which the thesis kept (section 4.2)"},
-      {forest_size_name, 25, 0, 10000, true,
-       "most trees the forest holds, the oldest replaced when it is full: 25 in the thesis (section 4.2); 0 keeps "
-       "none"},
-      {min_saved_tree_size_name, 5, 1, 100000, true,
-       "fewest nodes of a cut-off subtree worth saving in the forest: 5 in the thesis (section 4.2), since smaller "
-       "pieces are cheaper to regrow than to keep checking"},
-  };
+const ParameterTable<MpRrtParameters>& mprrt_parameter_table() {
+  using Table = ParameterTable<MpRrtParameters>;
+  static const Table table({
+      Table::number(
+          "forest_probability", 0, 1, [](auto& s) -> auto& { return s.forest_probability; },
+          "chance that a sample is the root of a forest tree rather than a uniform one: 0.1, Zucker et al.'s value, "
+          "which the thesis kept (section 4.2)"),
+      Table::integer(
+          "forest_size", 0, 10000, [](auto& s) -> auto& { return s.forest_size; },
+          "most trees the forest holds, the oldest replaced when it is full: 25 in the thesis (section 4.2); 0 keeps "
+          "none"),
+      Table::integer(
+          "min_saved_tree_size", 1, 100000, [](auto& s) -> auto& { return s.min_saved_tree_size; },
+          "fewest nodes of a cut-off subtree worth saving in the forest: 5 in the thesis (section 4.2), since smaller "
+          "pieces are cheaper to regrow than to keep checking"),
+  });
+  return table;
 }
 
 PlannerDescription mprrt_description(std::string name, std::string summary, AdvanceWhile advance) {
-  return {std::move(name), std::move(summary), mprrt_parameters(),
-          [advance](PlannerSetup setup) { return std::make_unique<MpRrt>(std::move(setup), advance); }};
+  return {std::move(name), std::move(summary), mprrt_parameter_table().declarations(),
+          planner_factory<MpRrt>(mprrt_parameter_table(), advance)};
 }
 
 }  // namespace

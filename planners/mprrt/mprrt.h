@@ -56,9 +56,15 @@ enum class AdvanceWhile {
   connected,     // only along a path to the goal
 };
 
+struct MpRrtParameters {
+  double forest_probability = 0.1;
+  std::size_t forest_size = 25;
+  std::size_t min_saved_tree_size = 5;
+};
+
 class MpRrt final : public Planner {
  public:
-  MpRrt(PlannerSetup setup, AdvanceWhile advance);
+  MpRrt(PlannerSetup setup, const MpRrtParameters& parameters, AdvanceWhile advance);
 
   void plan(const PlanningContext& context, const Budget& budget) override;
   bool may_advance() const override;

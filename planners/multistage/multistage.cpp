@@ -1,14 +1,13 @@
 #include "planners/multistage/multistage.h"
 
+#include "planners/core/parameter_table.h"
 #include "planners/core/post_process.h"
 #include "planners/multistage/local_search_operators.h"
 
 namespace replan::planners {
 
-MultistagePlanner::MultistagePlanner(PlannerSetup setup)
-    : setup_(std::move(setup)),
-      vicinity_(setup_.parameters.at("vicinity")),
-      restart_seconds_(setup_.parameters.at("restart_seconds")) {}
+MultistagePlanner::MultistagePlanner(PlannerSetup setup, const MultistageParameters& parameters)
+    : setup_(std::move(setup)), vicinity_(parameters.vicinity), restart_seconds_(parameters.restart_seconds) {}
 
 void MultistagePlanner::plan(const PlanningContext& context, const Budget& budget) {
   take_back_offered_part();
@@ -47,7 +46,7 @@ void MultistagePlanner::take_back_offered_part() {
 }
 
 void MultistagePlanner::start_search(const PlanningContext& context) {
-  search_.emplace(context.robot, context.goal, setup_.nearest_neighbors, *setup_.lookups,
+  search_.emplace(context.robot, context.goal, setup_.nearest_neighbors, setup_.lookups,
                   geometry::ObstacleScope::static_only);
   route_.clear();
   blockage_.reset();
@@ -95,18 +94,32 @@ std::optional<MultistagePlanner::Collision> MultistagePlanner::repair(Collision 
   return collision;
 }
 
+namespace {
+
+const ParameterTable<MultistageParameters>& multistage_parameter_table() {
+  using Table = ParameterTable<MultistageParameters>;
+  static const Table table({
+      Table::number(
+          "vicinity", 1, 400, [](auto& s) -> auto& { return s.vicinity; },
+          "half-width in map units of the interval arc and mut draw offsets from, not given in the thesis: twice a "
+          "moving obstacle's width grown by the robot (10 + 2 x 5 units), so that a draw often clears one, and the "
+          "fastest of 10, 20, 40, 80 and 150 on both dynamic maps"),
+      Table::number(
+          "restart_seconds", 0.05, 300, [](auto& s) -> auto& { return s.restart_seconds; },
+          "seconds of meeting the same obstacle first along the path before restarting with a new RRT-Connect "
+          "path: the thesis's hand-tuned one second (section 4.2)"),
+  });
+  return table;
+}
+
+}  // namespace
+
 PlannerDescription multistage_description() {
   return {"multistage",
           "the thesis's planner: an RRT-Connect path ignoring moving obstacles, repaired by arc and mut at its first "
           "collision and shortened greedily; a new RRT-Connect path after a second blocked by one obstacle",
-          {{"vicinity", 40, 1, 400, false,
-            "half-width in map units of the interval arc and mut draw offsets from, not given in the thesis: twice a "
-            "moving obstacle's width grown by the robot (10 + 2 x 5 units), so that a draw often clears one, and the "
-            "fastest of 10, 20, 40, 80 and 150 on both dynamic maps"},
-           {"restart_seconds", 1, 0.05, 300, false,
-            "seconds of meeting the same obstacle first along the path before restarting with a new RRT-Connect "
-            "path: the thesis's hand-tuned one second (section 4.2)"}},
-          [](PlannerSetup setup) { return std::make_unique<MultistagePlanner>(std::move(setup)); }};
+          multistage_parameter_table().declarations(),
+          planner_factory<MultistagePlanner>(multistage_parameter_table())};
 }
 
 }  // namespace replan::planners

@@ -39,9 +39,14 @@
 
 namespace replan::planners {
 
+struct MultistageParameters {
+  double vicinity = 40;
+  double restart_seconds = 1;
+};
+
 class MultistagePlanner final : public Planner {
  public:
-  explicit MultistagePlanner(PlannerSetup setup);
+  MultistagePlanner(PlannerSetup setup, const MultistageParameters& parameters);
 
   void plan(const PlanningContext& context, const Budget& budget) override;
   // path() is the route's collision-free beginning: all of it once repaired.

@@ -2,14 +2,14 @@
 
 namespace replan::planners {
 
-RrtEvolutionaryPlanner::RrtEvolutionaryPlanner(PlannerSetup setup)
+RrtEvolutionaryPlanner::RrtEvolutionaryPlanner(PlannerSetup setup, const RrtEpnParameters& parameters)
     : setup_(std::move(setup)),
-      stuck_seconds_(setup_.parameters.at("stuck_seconds")),
-      navigator_(epn_settings(setup_.parameters), setup_.random) {}
+      stuck_seconds_(parameters.stuck_seconds),
+      navigator_(epn_settings(parameters), setup_.random) {}
 
 bool RrtEvolutionaryPlanner::search(const PlanningContext& context, const Budget& budget) {
   if (!search_) {
-    search_.emplace(context.robot, context.goal, setup_.nearest_neighbors, *setup_.lookups,
+    search_.emplace(context.robot, context.goal, setup_.nearest_neighbors, setup_.lookups,
                     geometry::ObstacleScope::static_only);
     ++restarts_;
   }
@@ -53,16 +53,28 @@ void RrtEvolutionaryPlanner::append_tree_edges(std::vector<geometry::Segment>& o
   if (search_) search_->append_edges(out);
 }
 
+namespace {
+
+const ParameterTable<RrtEpnParameters>& rrt_epn_parameter_table() {
+  using Table = ParameterTable<RrtEpnParameters>;
+  static const Table table = [] {
+    std::vector<Table::Entry> entries = epn_parameter_entries<RrtEpnParameters>();
+    entries.push_back(Table::number(
+        "stuck_seconds", 0.05, 300, [](auto& s) -> auto& { return s.stuck_seconds; },
+        "seconds without a feasible individual before a new RRT-Connect path joins the population: the thesis's "
+        "hand-tuned two seconds (section 4.2)"));
+    return Table(std::move(entries));
+  }();
+  return table;
+}
+
+}  // namespace
+
 PlannerDescription rrt_epn_description() {
-  std::vector<ParameterDeclaration> parameters = epn_parameter_declarations();
-  parameters.push_back({"stuck_seconds", 2, 0.05, 300, false,
-                        "seconds without a feasible individual before a new RRT-Connect path joins the population: "
-                        "the thesis's hand-tuned two seconds (section 4.2)"});
   return {"rrt-epn",
           "RRT-EP/N: an RRT-Connect path ignoring moving obstacles seeds EP/N, which navigates; a new RRT-Connect "
           "path joins the population after two seconds without a feasible individual",
-          std::move(parameters),
-          [](PlannerSetup setup) { return std::make_unique<RrtEvolutionaryPlanner>(std::move(setup)); }};
+          rrt_epn_parameter_table().declarations(), planner_factory<RrtEvolutionaryPlanner>(rrt_epn_parameter_table())};
 }
 
 }  // namespace replan::planners

@@ -24,9 +24,13 @@
 
 namespace replan::planners {
 
+struct RrtEpnParameters : EpnParameters {
+  double stuck_seconds = 2;
+};
+
 class RrtEvolutionaryPlanner final : public Planner {
  public:
-  explicit RrtEvolutionaryPlanner(PlannerSetup setup);
+  RrtEvolutionaryPlanner(PlannerSetup setup, const RrtEpnParameters& parameters);
 
   void plan(const PlanningContext& context, const Budget& budget) override;
   bool may_advance() const override { return path_.size() > 1; }

@@ -46,7 +46,7 @@ void OmplPlanner::start_search(const PlanningContext& context) {
   problem->setStartAndGoalStates(start, goal);
   search_->setProblemDefinition(problem);
   if (type_->count_lookups) {
-    const LookupCounterSlot slot(*setup_.lookups);
+    const LookupCounterSlot slot(setup_.lookups);
     type_->count_lookups(*search_);
   }
   // After the index: a new index resets what some parameters configured (PRM's neighbours).

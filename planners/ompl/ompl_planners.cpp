@@ -38,6 +38,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "planners/core/parameter_table.h"
 #include "planners/ompl/counting_nearest_neighbors.h"
 #include "planners/ompl/ompl_planner.h"
 
@@ -46,11 +47,18 @@ namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-using ompl_bridge::MotionValidation;
 using ompl_bridge::OmplPlannerType;
 
 constexpr std::string_view prefix = "ompl:";
-const std::string motion_validation = "motion_validation";
+// Our own settings beside OMPL's ParamSet: which motion validator the planner uses.
+const ParameterTable<ompl_bridge::OmplSettings>& own_parameter_table() {
+  using Table = ParameterTable<ompl_bridge::OmplSettings>;
+  static const Table table({Table::choice(
+      "motion_validation", {"certified", "ompl-default"}, [](auto& s) -> auto& { return s.motion_validation; },
+      "certified: our exact segment query decides every motion; ompl-default: OMPL's discrete motion validator "
+      "at its default resolution, as a user would set it up")});
+  return table;
+}
 
 template <typename OmplPlanner>
 ob::PlannerPtr make(const ob::SpaceInformationPtr& space) {
@@ -205,14 +213,6 @@ std::vector<ParameterDeclaration> declarations_of(const OmplPlannerType& type) {
     read_range_suggestion(param->getRangeSuggestion(), declaration);
     declarations.push_back(std::move(declaration));
   }
-  declarations.push_back({motion_validation,
-                          0,
-                          0,
-                          1,
-                          true,
-                          "certified: our exact segment query decides every motion; ompl-default: OMPL's "
-                          "discrete motion validator at its default resolution, as a user would set it up",
-                          {"certified", "ompl-default"}});
   return declarations;
 }
 
@@ -225,19 +225,20 @@ std::string ompl_text(double value, bool integer) {
 }
 
 PlannerDescription describe(const OmplPlannerType& type) {
+  const std::vector<ParameterDeclaration> ompl_declarations = declarations_of(type);
   PlannerDescription description{
       std::string(prefix) + type.name,
       "OMPL's " + type.name + ", searching again from scratch whenever its path is blocked" +
           (type.count_lookups ? "" : "; its look-ups are not counted (OMPL keeps its index to itself)"),
-      declarations_of(type),
+      ompl_declarations,
       {}};
-  description.make = [&type, declarations = description.parameters](PlannerSetup setup) {
-    ompl_bridge::OmplSettings settings;
+  for (ParameterDeclaration& own : own_parameter_table().declarations())
+    description.parameters.push_back(std::move(own));
+  description.make = [&type, declarations = ompl_declarations](PlannerSetup setup) {
+    ompl_bridge::OmplSettings settings = own_parameter_table().bind(setup.parameters);
     for (const ParameterDeclaration& declaration : declarations) {
       const double value = setup.parameters.at(declaration.name);
-      if (declaration.name == motion_validation) {
-        settings.motion_validation = value == 0 ? MotionValidation::certified : MotionValidation::ompl_default;
-      } else if (value != declaration.default_value) {
+      if (value != declaration.default_value) {
         settings.parameters.emplace_back(declaration.name, ompl_text(value, declaration.integer));
       }
     }

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "planners/core/extend.h"
+#include "planners/core/parameter_table.h"
 
 namespace replan::planners {
 namespace {
@@ -22,7 +23,7 @@ double fitness_of(const BranchCounts& counts, geometry::Point from, geometry::Po
 }  // namespace
 
 Ret::GrowingTree::GrowingTree(geometry::Point root, const PlannerSetup& setup)
-    : tree(root, setup.nearest_neighbors, *setup.lookups) {
+    : tree(root, setup.nearest_neighbors, setup.lookups) {
   insertions.insert(root);
 }
 
@@ -38,7 +39,7 @@ std::vector<geometry::Point> Ret::Search::path() const {
   return points;
 }
 
-Ret::Ret(PlannerSetup setup) : setup_(std::move(setup)) {}
+Ret::Ret(PlannerSetup setup, const RetParameters& parameters) : setup_(std::move(setup)), parameters_(parameters) {}
 
 void Ret::plan(const PlanningContext& context, const Budget& budget) {
   if (!path_.empty()) {
@@ -48,9 +49,9 @@ void Ret::plan(const PlanningContext& context, const Budget& budget) {
   if (populations_.empty()) {
     const geometry::Box& bounds = context.known.map_bounds();
     PopulationSettings settings;
-    settings.size = static_cast<std::size_t>(setup_.parameters.at("population_size"));
-    settings.elite_fraction = setup_.parameters.at("elite_fraction");
-    settings.mutation_scale = setup_.parameters.at("mutation_scale") * std::max(bounds.width(), bounds.height());
+    settings.size = parameters_.population_size;
+    settings.elite_fraction = parameters_.elite_fraction;
+    settings.mutation_scale = parameters_.mutation_scale * std::max(bounds.width(), bounds.height());
     for (int side = 0; side < 2; ++side) populations_.emplace_back(settings, context.known, setup_.random);
   }
   while (!budget.exhausted()) {
@@ -98,22 +99,36 @@ void Ret::append_tree_edges(std::vector<geometry::Segment>& out) const {
   for (const GrowingTree& growing : search_->trees) growing.tree.append_edges(out);
 }
 
+namespace {
+
+const ParameterTable<RetParameters>& ret_parameter_table() {
+  using Table = ParameterTable<RetParameters>;
+  static const Table table({
+      Table::integer(
+          "population_size", 2, 1000, [](auto& s) -> auto& { return s.population_size; },
+          "individuals in each tree's population; the thesis gives no value, and 20 was measured here: on the "
+          "thesis's dynamic maps 10, 20 and 50 did about as well, 20 reaching the goal soonest on map 1"),
+      Table::number(
+          "elite_fraction", 0.1, 0.9, [](auto& s) -> auto& { return s.elite_fraction; },
+          "share of each generation that survives unchanged, the fittest first; 0.5, the paper's 50% elitism, "
+          "which balances exploration and exploitation (thesis §2.6)"),
+      Table::number(
+          "mutation_scale", 0.001, 1, [](auto& s) -> auto& { return s.mutation_scale; },
+          "largest move of a mutated copy on each axis, as a fraction of the map's larger side; the thesis gives "
+          "no mutation, and 0.2 did best of 0.05, 0.1, 0.2, 0.3 and 0.5 on its dynamic maps here: smaller scales let "
+          "the populations settle and slow the searches down"),
+  });
+  return table;
+}
+
+}  // namespace
+
 PlannerDescription ret_description() {
   return {"ret",
           "Martin, Wright and Sheppard's rapidly exploring evolutionary tree: the thesis's two-tree RRT grown towards "
           "evolving populations of sampling biases, rewarded by the kd-tree insertion of the nodes they grow; "
           "replans when the path is blocked, keeping the populations",
-          {{"population_size", 20, 2, 1000, true,
-            "individuals in each tree's population; the thesis gives no value, and 20 was measured here: on the "
-            "thesis's dynamic maps 10, 20 and 50 did about as well, 20 reaching the goal soonest on map 1"},
-           {"elite_fraction", 0.5, 0.1, 0.9, false,
-            "share of each generation that survives unchanged, the fittest first; 0.5, the paper's 50% elitism, "
-            "which balances exploration and exploitation (thesis §2.6)"},
-           {"mutation_scale", 0.2, 0.001, 1, false,
-            "largest move of a mutated copy on each axis, as a fraction of the map's larger side; the thesis gives "
-            "no mutation, and 0.2 did best of 0.05, 0.1, 0.2, 0.3 and 0.5 on its dynamic maps here: smaller scales let "
-            "the populations settle and slow the searches down"}},
-          [](PlannerSetup setup) { return std::make_unique<Ret>(std::move(setup)); }};
+          ret_parameter_table().declarations(), planner_factory<Ret>(ret_parameter_table())};
 }
 
 }  // namespace replan::planners

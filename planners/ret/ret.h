@@ -55,9 +55,15 @@
 
 namespace replan::planners {
 
+struct RetParameters {
+  std::size_t population_size = 20;
+  double elite_fraction = 0.5;
+  double mutation_scale = 0.2;  // a fraction of the map's larger side
+};
+
 class Ret final : public Planner {
  public:
-  explicit Ret(PlannerSetup setup);
+  Ret(PlannerSetup setup, const RetParameters& parameters);
 
   void plan(const PlanningContext& context, const Budget& budget) override;
   bool may_advance() const override { return path_.size() > 1; }
@@ -90,6 +96,7 @@ class Ret final : public Planner {
   bool iterate(const geometry::CollisionChecker& known);
 
   PlannerSetup setup_;
+  RetParameters parameters_;
   std::vector<BiasPopulation> populations_;
   std::optional<Search> search_;
 };

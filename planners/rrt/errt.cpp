@@ -5,11 +5,11 @@
 
 namespace replan::planners {
 
-Errt::Errt(PlannerSetup setup)
-    : SingleTreeReplanner(setup, false),
-      goal_probability_(setup.parameters.at("goal_probability")),
-      waypoint_probability_(setup.parameters.at("waypoint_probability")),
-      cache_(static_cast<std::size_t>(setup.parameters.at("cache_capacity"))) {}
+Errt::Errt(PlannerSetup setup, const ErrtParameters& parameters)
+    : SingleTreeReplanner(std::move(setup), parameters, false),
+      goal_probability_(parameters.goal_probability),
+      waypoint_probability_(parameters.waypoint_probability),
+      cache_(parameters.cache_capacity) {}
 
 void Errt::grow(SingleTreeRrt& tree, const PlanningContext& context) {
   tree.extend(choose_target(context), context.known);
@@ -26,21 +26,35 @@ geometry::Point Errt::choose_target(const PlanningContext& context) {
 
 void Errt::plan_found(const Path& plan) { cache_.add_plan(plan.waypoints(), random()); }
 
+namespace {
+
+const ParameterTable<ErrtParameters>& errt_parameter_table() {
+  using Table = ParameterTable<ErrtParameters>;
+  static const Table table({
+      Table::number(
+          "goal_probability", 0, 1, [](auto& s) -> auto& { return s.goal_probability; },
+          "probability that a target is the goal; 0.1, the value of Bruce and Veloso's paper (thesis §2.3)"),
+      Table::number(
+          "waypoint_probability", 0, 1, [](auto& s) -> auto& { return s.waypoint_probability; },
+          "probability that a target is a waypoint from the cache; 0.6, the value of Bruce and Veloso's paper "
+          "(thesis §2.3); goal_probability + waypoint_probability above 1 leaves no uniform targets"),
+      Table::integer(
+          "cache_capacity", 0, 10000, [](auto& s) -> auto& { return s.cache_capacity; },
+          "how many states the waypoint cache holds; the thesis gives no value from the paper, and 50 holds a whole "
+          "plan of either thesis map at the default step (some 45 states)"),
+      step_parameter<ErrtParameters>(),
+      midpoint_rule_parameter<ErrtParameters>(),
+  });
+  return table;
+}
+
+}  // namespace
+
 PlannerDescription errt_description() {
   return {"errt",
           "Bruce and Veloso's execution extended RRT: one tree from the robot whose targets are the goal, waypoints "
           "of earlier plans or uniform samples; regrown when the path is blocked",
-          {{"goal_probability", 0.1, 0, 1, false,
-            "probability that a target is the goal; 0.1, the value of Bruce and Veloso's paper (thesis §2.3)"},
-           {"waypoint_probability", 0.6, 0, 1, false,
-            "probability that a target is a waypoint from the cache; 0.6, the value of Bruce and Veloso's paper "
-            "(thesis §2.3); goal_probability + waypoint_probability above 1 leaves no uniform targets"},
-           {"cache_capacity", 50, 0, 10000, true,
-            "how many states the waypoint cache holds; the thesis gives no value from the paper, and 50 holds a whole "
-            "plan of either thesis map at the default step (some 45 states)"},
-           step_parameter(),
-           midpoint_rule_parameter()},
-          [](PlannerSetup setup) { return std::make_unique<Errt>(std::move(setup)); }};
+          errt_parameter_table().declarations(), planner_factory<Errt>(errt_parameter_table())};
 }
 
 }  // namespace replan::planners

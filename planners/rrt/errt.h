@@ -28,9 +28,15 @@
 
 namespace replan::planners {
 
+struct ErrtParameters : SingleTreeParameters {
+  double goal_probability = 0.1;
+  double waypoint_probability = 0.6;
+  std::size_t cache_capacity = 50;
+};
+
 class Errt final : public SingleTreeReplanner {
  public:
-  explicit Errt(PlannerSetup setup);
+  Errt(PlannerSetup setup, const ErrtParameters& parameters);
 
   const WaypointCache& waypoint_cache() const { return cache_; }
 

@@ -25,9 +25,8 @@ std::optional<geometry::Box> obstacle_box(const geometry::CollisionChecker& know
 
 }  // namespace
 
-RetractionRrt::RetractionRrt(PlannerSetup setup)
-    : SingleTreeReplanner(setup, setup.parameters.at("post_process") != 0),
-      goal_bias_(setup.parameters.at("goal_bias")) {}
+RetractionRrt::RetractionRrt(PlannerSetup setup, const GoalBiasedParameters& parameters)
+    : SingleTreeReplanner(std::move(setup), parameters, parameters.post_process), goal_bias_(parameters.goal_bias) {}
 
 void RetractionRrt::grow(SingleTreeRrt& tree, const PlanningContext& context) {
   const geometry::Point sample = goal_biased_sample(context, goal_bias_);
@@ -51,8 +50,7 @@ PlannerDescription retraction_rrt_description() {
   return {"rrrt",
           "Zhang and Manocha's retraction-based RRT: as rrt, but a blocked extension is retracted round the obstacle "
           "it met, towards the boundary point closest to the sample",
-          {goal_bias_parameter(), step_parameter(), midpoint_rule_parameter(), post_process_parameter()},
-          [](PlannerSetup setup) { return std::make_unique<RetractionRrt>(std::move(setup)); }};
+          goal_biased_parameter_table().declarations(), planner_factory<RetractionRrt>(goal_biased_parameter_table())};
 }
 
 }  // namespace replan::planners

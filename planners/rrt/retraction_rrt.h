@@ -32,7 +32,7 @@ namespace replan::planners {
 
 class RetractionRrt final : public SingleTreeReplanner {
  public:
-  explicit RetractionRrt(PlannerSetup setup);
+  RetractionRrt(PlannerSetup setup, const GoalBiasedParameters& parameters);
 
  private:
   void grow(SingleTreeRrt& tree, const PlanningContext& context) override;

@@ -27,7 +27,7 @@ namespace replan::planners {
 
 class Rrt final : public SingleTreeReplanner {
  public:
-  explicit Rrt(PlannerSetup setup);
+  Rrt(PlannerSetup setup, const GoalBiasedParameters& parameters);
 
  private:
   void grow(SingleTreeRrt& tree, const PlanningContext& context) override;

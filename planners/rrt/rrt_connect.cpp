@@ -10,7 +10,7 @@ void RrtConnect::plan(const PlanningContext& context, const Budget& budget) {
     path_.clear();
   }
   if (!search_) {
-    search_.emplace(context.robot, context.goal, setup_.nearest_neighbors, *setup_.lookups);
+    search_.emplace(context.robot, context.goal, setup_.nearest_neighbors, setup_.lookups);
     ++restarts_;
   }
   while (!budget.exhausted()) {

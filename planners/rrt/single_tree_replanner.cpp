@@ -5,10 +5,10 @@
 
 namespace replan::planners {
 
-SingleTreeReplanner::SingleTreeReplanner(PlannerSetup setup, bool post_process)
+SingleTreeReplanner::SingleTreeReplanner(PlannerSetup setup, const SingleTreeParameters& parameters, bool post_process)
     : setup_(std::move(setup)),
-      step_(setup_.parameters.at("step")),
-      blocked_(setup_.parameters.at("midpoint_rule") != 0 ? BlockedExtension::midpoint : BlockedExtension::trapped),
+      step_(parameters.step),
+      blocked_(parameters.midpoint_rule ? BlockedExtension::midpoint : BlockedExtension::trapped),
       post_process_(post_process) {}
 
 void SingleTreeReplanner::plan(const PlanningContext& context, const Budget& budget) {
@@ -17,7 +17,7 @@ void SingleTreeReplanner::plan(const PlanningContext& context, const Budget& bud
     path_.clear();
   }
   if (!search_) {
-    search_.emplace(context.robot, context.goal, step_, blocked_, setup_.nearest_neighbors, *setup_.lookups);
+    search_.emplace(context.robot, context.goal, step_, blocked_, setup_.nearest_neighbors, setup_.lookups);
     ++restarts_;
     // A tree heads for the goal first, so that a free straight motion to it within a step
     // is found at once, as the project's bidirectional search does.

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "planners/core/planner.h"
+#include "planners/rrt/rrt_parameters.h"
 #include "planners/rrt/single_tree_rrt.h"
 
 namespace replan::planners {
@@ -18,9 +19,8 @@ class SingleTreeReplanner : public Planner {
   void append_tree_edges(std::vector<geometry::Segment>& out) const override;
 
  protected:
-  // Reads the parameters `step` and `midpoint_rule`; `post_process`: shortcut each found
-  // path with the thesis's postProcess.
-  SingleTreeReplanner(PlannerSetup setup, bool post_process);
+  // `post_process`: shortcut each found path with the thesis's postProcess.
+  SingleTreeReplanner(PlannerSetup setup, const SingleTreeParameters& parameters, bool post_process);
 
   // One iteration of the search on the current tree (after its first, which extends it
   // towards the goal).

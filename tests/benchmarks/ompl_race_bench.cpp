@@ -10,7 +10,9 @@
 #include "geometry/collision/map_collision_checker.h"
 #include "geometry/maps/map_reader.h"
 #include "geometry/maps/movingai_map_reader.h"
+#include "planners/catalogue/make_planner.h"
 #include "planners/catalogue/planner_catalogue.h"
+#include "planners/core/parameter_check.h"
 
 namespace {
 
@@ -47,12 +49,9 @@ void Race(benchmark::State& state, const std::string& map, const std::string& pl
   for (auto _ : state) {
     known.reset_collision_checks();
     geometry::LookupCounter lookups;
-    planners::PlannerSetup setup;
-    setup.lookups = &lookups;
-    setup.random = Random::stream({0xbe7c4, seed++ % 50});
-    for (const auto& declaration : planner.parameters) setup.parameters[declaration.name] = declaration.default_value;
-    if (setup.parameters.contains("motion_validation")) setup.parameters["motion_validation"] = validation;
-    const auto planning = planner.make(std::move(setup));
+    planners::ParameterValues overrides;
+    if (planners::find_parameter(planner, "motion_validation")) overrides["motion_validation"] = validation;
+    const auto planning = planners::make_planner(planner, Random::stream({0xbe7c4, seed++ % 50}), lookups, overrides);
     const planners::PlanningContext context{race.start, race.goal, known, none, 0};
     for (int attempt = 0; attempt < 100 && planning->path().size() < 2; ++attempt) {
       planning->plan(context, planners::Budget::of_work(1e6, known, lookups));

@@ -38,7 +38,7 @@ TEST_CASE("declared defaults fill what the scenario leaves out", "[parameters]")
 TEST_CASE("bad planner settings name the file and line", "[parameters]") {
   const auto planner = described_planner();
   CHECK_THROWS_WITH(resolve_planner_parameters(with_settings({{"bais", {0.1, 4}}}), planner),
-                    "s.toml:4: planner 'probe' has no parameter 'bais'");
+                    "s.toml:4: planner 'probe' has no parameter 'bais'; did you mean 'bias'?");
   CHECK_THROWS_WITH(resolve_planner_parameters(with_settings({{"forest", {2.5, 6}}}), planner),
                     "s.toml:6: parameter 'forest' must be an integer");
   CHECK_THROWS_WITH(resolve_planner_parameters(with_settings({{"bias", {1.5, 3}}}), planner),

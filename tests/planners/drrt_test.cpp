@@ -9,6 +9,7 @@
 #include "planners/catalogue/planner_catalogue.h"
 #include "support/dynamic_office.h"
 #include "support/exact_oracle.h"
+#include "support/fixed_problem.h"
 #include "support/planner_harness.h"
 #include "support/test_files.h"
 
@@ -22,9 +23,9 @@ using replan::planners::drrt_adv_description;
 using replan::planners::drrt_noadv_description;
 using replan::planners::Path;
 using replan::planners::PlannerDescription;
-using replan::planners::PlannerSetup;
 using replan::planners::PlanningContext;
 using replan::planners::WorldChanges;
+using replan::testing::plan_until_path;
 
 using replan::test_support::source;
 
@@ -58,19 +59,13 @@ Repair repair_after_obstacle(const PlannerDescription& planner, int seed) {
   Map map = replan::geometry::read_map(source("data/maps/office.rmap"));
   auto known = replan::geometry::make_collision_checker(map, replan::geometry::HiddenObstacles::included);
   replan::geometry::LookupCounter lookups;
-  PlannerSetup setup;
-  setup.lookups = &lookups;
-  setup.random = Random::stream({0xd227, static_cast<std::uint64_t>(seed)});
-  for (const auto& declaration : planner.parameters) setup.parameters[declaration.name] = declaration.default_value;
-  const auto planning = planner.make(std::move(setup));
+  const auto planning =
+      replan::planners::make_planner(planner, Random::stream({0xd227, static_cast<std::uint64_t>(seed)}), lookups);
   const Point start = *map.start;
   const Point goal = *map.goal;
   const WorldChanges no_changes;
   const PlanningContext unchanged{start, goal, known, no_changes, 0};
-  for (int tick = 0; tick < 100 && !reaches(planning->path(), start, goal); ++tick) {
-    planning->plan(unchanged, Budget::of_work(2000, known, lookups));
-  }
-  REQUIRE(reaches(planning->path(), start, goal));
+  REQUIRE(plan_until_path(*planning, unchanged, lookups, 100));
 
   const Point centre = along(planning->path(), 0.5);
   const Obstacle block{static_cast<replan::geometry::ObstacleId>(map.obstacles.size()),
@@ -81,9 +76,7 @@ Repair repair_after_obstacle(const PlannerDescription& planner, int seed) {
   appeared.appeared.push_back(block);
   const std::uint64_t checks_before = known.collision_checks();
   planning->plan(PlanningContext{start, goal, known, appeared, 0.05}, Budget::of_work(2000, known, lookups));
-  for (int tick = 0; tick < 200 && !reaches(planning->path(), start, goal); ++tick) {
-    planning->plan(unchanged, Budget::of_work(2000, known, lookups));
-  }
+  if (!reaches(planning->path(), start, goal)) plan_until_path(*planning, unchanged, lookups, 200);
   Repair repair;
   repair.collision_checks = known.collision_checks() - checks_before;
   const replan::testing::ExactWorld oracle(map, true);

@@ -9,6 +9,7 @@
 #include "geometry/collision/map_collision_checker.h"
 #include "geometry/maps/map_reader.h"
 #include "support/dynamic_office.h"
+#include "support/fixed_problem.h"
 #include "support/planner_harness.h"
 #include "support/test_scale.h"
 
@@ -18,7 +19,6 @@ using replan::planners::Budget;
 using replan::planners::epn_description;
 using replan::planners::EpnNavigator;
 using replan::planners::Path;
-using replan::planners::PlannerSetup;
 using replan::planners::PlanningContext;
 using replan::planners::WorldChanges;
 
@@ -28,12 +28,6 @@ const char* const open_map = "tests/data/maps/epn_open.rmap";
 
 replan::geometry::Map read_open_map() {
   return replan::geometry::read_map(std::filesystem::path(REPLAN_SOURCE_DIR) / open_map);
-}
-
-replan::planners::ParameterValues defaults() {
-  replan::planners::ParameterValues values;
-  for (const auto& declaration : epn_description().parameters) values[declaration.name] = declaration.default_value;
-  return values;
 }
 
 // The thesis's partially known map 2, cut off after `cutoff_seconds`.
@@ -61,7 +55,7 @@ TEST_CASE("every individual starts again at the robot, without the waypoints it 
   const auto known = make_collision_checker(map, replan::geometry::HiddenObstacles::included);
   replan::geometry::LookupCounter lookups;
   Random random(11);
-  EpnNavigator navigator(replan::planners::epn_settings(defaults()), random);
+  EpnNavigator navigator(replan::planners::epn_settings(replan::planners::EpnParameters{}), random);
   const WorldChanges no_changes;
   PlanningContext context{*map.start, *map.goal, known, no_changes, 0};
   navigator.seed({}, context);
@@ -90,11 +84,7 @@ TEST_CASE("a settled population costs nothing while the world and the robot stay
   const auto map = read_open_map();
   const auto known = make_collision_checker(map, replan::geometry::HiddenObstacles::included);
   replan::geometry::LookupCounter lookups;
-  PlannerSetup setup;
-  setup.lookups = &lookups;
-  setup.random = Random(12);
-  setup.parameters = defaults();
-  const auto planner = epn_description().make(std::move(setup));
+  const auto planner = replan::planners::make_planner(epn_description(), Random(12), lookups);
   const WorldChanges no_changes;
   const PlanningContext context{*map.start, *map.goal, known, no_changes, 0};
   bool settled = false;

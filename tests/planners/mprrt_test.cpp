@@ -14,6 +14,7 @@
 #include "geometry/maps/map_reader.h"
 #include "planners/mprrt/forest.h"
 #include "support/dynamic_office.h"
+#include "support/fixed_problem.h"
 #include "support/planner_harness.h"
 #include "support/test_files.h"
 
@@ -34,7 +35,6 @@ using replan::planners::MpRrt;
 using replan::planners::ParameterValues;
 using replan::planners::Path;
 using replan::planners::PlannerDescription;
-using replan::planners::PlannerSetup;
 using replan::planners::PlanningContext;
 using replan::planners::RrtTree;
 using replan::planners::WorldChanges;
@@ -47,13 +47,8 @@ replan::geometry::Map office() { return replan::geometry::read_map(source("data/
 
 std::unique_ptr<MpRrt> make_mprrt(const PlannerDescription& description, LookupCounter& lookups, std::uint64_t seed,
                                   const ParameterValues& overrides = {}) {
-  PlannerSetup setup;
-  setup.lookups = &lookups;
-  setup.random = Random(seed);
-  for (const auto& declaration : description.parameters) setup.parameters[declaration.name] = declaration.default_value;
-  for (const auto& [name, value] : overrides) setup.parameters[name] = value;
-  std::unique_ptr<replan::planners::Planner> planner = description.make(std::move(setup));
-  return std::unique_ptr<MpRrt>(dynamic_cast<MpRrt*>(planner.release()));
+  return replan::testing::planner_as<MpRrt>(
+      replan::planners::make_planner(description, Random(seed), lookups, overrides));
 }
 
 // A chain of `size` nodes going right from (0, 0), one unit apart.

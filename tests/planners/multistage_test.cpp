@@ -8,6 +8,7 @@
 #include "geometry/maps/map_reader.h"
 #include "planners/core/post_process.h"
 #include "support/dynamic_office.h"
+#include "support/fixed_problem.h"
 #include "support/planner_harness.h"
 #include "support/test_files.h"
 
@@ -21,7 +22,6 @@ using replan::planners::Budget;
 using replan::planners::multistage_description;
 using replan::planners::ParameterValues;
 using replan::planners::Planner;
-using replan::planners::PlannerSetup;
 using replan::planners::PlanningContext;
 using replan::planners::WorldChanges;
 
@@ -30,13 +30,7 @@ using replan::test_support::source;
 namespace {
 
 std::unique_ptr<Planner> make_multistage(LookupCounter& lookups, const ParameterValues& overrides = {}) {
-  PlannerSetup setup;
-  setup.lookups = &lookups;
-  setup.random = Random(3);
-  const auto description = multistage_description();
-  for (const auto& declaration : description.parameters) setup.parameters[declaration.name] = declaration.default_value;
-  for (const auto& [name, value] : overrides) setup.parameters[name] = value;
-  return description.make(std::move(setup));
+  return replan::planners::make_planner(multistage_description(), Random(3), lookups, overrides);
 }
 
 // A 200 x 60 world split by two walls into a left and a right part joined by one corridor

@@ -7,6 +7,7 @@
 
 #include "experiments/sim/simulation.h"
 #include "support/dynamic_office.h"
+#include "support/fixed_problem.h"
 #include "support/planner_harness.h"
 
 using replan::Random;
@@ -18,24 +19,19 @@ using replan::planners::BiasPopulation;
 using replan::planners::BranchCountingKdTree;
 using replan::planners::BranchCounts;
 using replan::planners::Budget;
-using replan::planners::PlannerSetup;
 using replan::planners::PlanningContext;
 using replan::planners::PopulationSettings;
 using replan::planners::Ret;
 using replan::planners::ret_description;
 using replan::planners::SamplingBias;
 using replan::planners::WorldChanges;
+using replan::testing::plan_until_path;
+using replan::testing::planner_as;
 
 namespace {
 
-PlannerSetup setup_with_defaults(LookupCounter& lookups, std::uint64_t seed) {
-  PlannerSetup setup;
-  setup.lookups = &lookups;
-  setup.random = Random::stream({0x4e7, seed});
-  for (const auto& declaration : ret_description().parameters) {
-    setup.parameters[declaration.name] = declaration.default_value;
-  }
-  return setup;
+std::unique_ptr<Ret> ret_with_defaults(LookupCounter& lookups, std::uint64_t seed) {
+  return planner_as<Ret>(replan::planners::make_planner(ret_description(), Random::stream({0x4e7, seed}), lookups));
 }
 
 // A 300 x 200 map split by a wall at x in [145, 155] whose one gap leaves the robot (half-size
@@ -148,17 +144,14 @@ TEST_CASE("behind a wall with one gap the evolved biases gather near the gap", "
   int near_initially = 0, near_evolved = 0, individuals = 0;
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     LookupCounter lookups;
-    Ret planner(setup_with_defaults(lookups, seed));
+    const auto planner = ret_with_defaults(lookups, seed);
     // No work: the populations are drawn, nothing is tried.
-    planner.plan(context, Budget::of_work(0, known, lookups));
-    REQUIRE(planner.populations().size() == 2);
-    near_initially += count_near_gap(planner.populations());
-    for (int tick = 0; tick < 1000 && planner.path().size() < 2; ++tick) {
-      planner.plan(context, Budget::of_work(2000, known, lookups));
-    }
-    REQUIRE(planner.path().back() == gap_goal);
-    near_evolved += count_near_gap(planner.populations());
-    for (const BiasPopulation& population : planner.populations()) individuals += population.individuals().size();
+    planner->plan(context, Budget::of_work(0, known, lookups));
+    REQUIRE(planner->populations().size() == 2);
+    near_initially += count_near_gap(planner->populations());
+    REQUIRE(plan_until_path(*planner, context, lookups));
+    near_evolved += count_near_gap(planner->populations());
+    for (const BiasPopulation& population : planner->populations()) individuals += population.individuals().size();
   }
   const double initial_share = static_cast<double>(near_initially) / individuals;
   const double evolved_share = static_cast<double>(near_evolved) / individuals;
@@ -171,32 +164,25 @@ TEST_CASE("a blocked path starts a new search that carries the evolved populatio
   const WorldChanges no_changes;
   const PlanningContext context{gap_start, gap_goal, known, no_changes, 0};
   LookupCounter lookups;
-  Ret planner(setup_with_defaults(lookups, 3));
-  for (int tick = 0; tick < 1000 && planner.path().size() < 2; ++tick) {
-    planner.plan(context, Budget::of_work(2000, known, lookups));
-  }
-  REQUIRE(planner.path().back() == gap_goal);
-  CHECK(planner.restarts() == 1);
-  const std::size_t generations = planner.populations()[0].generation();
+  const auto planner = ret_with_defaults(lookups, 3);
+  REQUIRE(plan_until_path(*planner, context, lookups));
+  CHECK(planner->restarts() == 1);
+  const std::size_t generations = planner->populations()[0].generation();
   REQUIRE(generations > 0);
   // A small obstacle on the middle of the path's first leg, well away from the start and
   // the gap, so that the path is blocked and a way remains.
-  const Point leg_end = planner.path().waypoints()[1];
+  const Point leg_end = planner->path().waypoints()[1];
   const Point middle{(gap_start.x + leg_end.x) / 2, (gap_start.y + leg_end.y) / 2};
   REQUIRE(std::hypot(middle.x - gap_start.x, middle.y - gap_start.y) > 10);
   REQUIRE(std::hypot(middle.x - gap_centre.x, middle.y - gap_centre.y) > 20);
   known.add_static({2, {{middle.x - 1, middle.y - 1}, {middle.x + 1, middle.y + 1}}});
   // A few iterations of the new search: populations drawn afresh would still be in their
   // first generation.
-  planner.plan(context, Budget::of_work(50, known, lookups));
-  CHECK(planner.restarts() == 2);
-  CHECK(planner.populations()[0].generation() >= generations);
-  for (int tick = 0; tick < 1000 && planner.path().size() < 2; ++tick) {
-    planner.plan(context, Budget::of_work(2000, known, lookups));
-  }
-  REQUIRE(planner.path().size() >= 2);
-  CHECK(planner.path().back() == gap_goal);
-  CHECK(planner.path().is_free(known));
+  planner->plan(context, Budget::of_work(50, known, lookups));
+  CHECK(planner->restarts() == 2);
+  CHECK(planner->populations()[0].generation() >= generations);
+  REQUIRE(plan_until_path(*planner, context, lookups));
+  CHECK(planner->path().is_free(known));
 }
 
 TEST_CASE("ret reaches the goal among the thesis's moving obstacles", "[ret]") {

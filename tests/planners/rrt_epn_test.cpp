@@ -4,13 +4,13 @@
 
 #include "experiments/sim/simulation.h"
 #include "support/dynamic_office.h"
+#include "support/fixed_problem.h"
 #include "support/planner_harness.h"
 
 using replan::Random;
 using replan::geometry::Box;
 using replan::geometry::CollisionChecker;
 using replan::planners::Budget;
-using replan::planners::PlannerSetup;
 using replan::planners::PlanningContext;
 using replan::planners::rrt_epn_description;
 using replan::planners::WorldChanges;
@@ -31,12 +31,7 @@ TEST_CASE("a new RRT-Connect individual joins after stuck_seconds without a feas
   CollisionChecker known(Box{{0, 0}, {100, 40}}, 1);
   known.set_moving(1000, Box{{50, 0}, {55, 40}});
   replan::geometry::LookupCounter lookups;
-  PlannerSetup setup;
-  setup.lookups = &lookups;
-  setup.random = Random(21);
-  const auto description = rrt_epn_description();
-  for (const auto& declaration : description.parameters) setup.parameters[declaration.name] = declaration.default_value;
-  const auto planner = description.make(std::move(setup));
+  const auto planner = replan::planners::make_planner(rrt_epn_description(), Random(21), lookups);
   const WorldChanges no_changes;
   for (int tick = 0; tick <= 100; ++tick) {
     const double now = tick / 20.0;

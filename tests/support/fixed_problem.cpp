@@ -5,12 +5,7 @@ namespace replan::testing {
 std::unique_ptr<planners::Planner> make_planner(const planners::PlannerDescription& planner,
                                                 geometry::LookupCounter& lookups, std::uint64_t seed,
                                                 const planners::ParameterValues& overrides) {
-  planners::PlannerSetup setup;
-  setup.lookups = &lookups;
-  setup.random = Random::stream({0xf1fed, seed});
-  for (const auto& declaration : planner.parameters) setup.parameters[declaration.name] = declaration.default_value;
-  for (const auto& [name, value] : overrides) setup.parameters[name] = value;
-  return planner.make(std::move(setup));
+  return planners::make_planner(planner, Random::stream({0xf1fed, seed}), lookups, overrides);
 }
 
 bool plan_until_path(planners::Planner& planner, const planners::PlanningContext& context,

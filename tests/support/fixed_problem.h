@@ -5,13 +5,21 @@
 #include <cstdint>
 #include <memory>
 
+#include "planners/catalogue/make_planner.h"
 #include "planners/catalogue/planner_catalogue.h"
 
 namespace replan::testing {
 
+// planners::make_planner with the tests' stream for `seed`.
 std::unique_ptr<planners::Planner> make_planner(const planners::PlannerDescription& planner,
                                                 geometry::LookupCounter& lookups, std::uint64_t seed,
                                                 const planners::ParameterValues& overrides = {});
+
+// A planner as its own class, for tests that look inside it.
+template <typename PlannerType>
+std::unique_ptr<PlannerType> planner_as(std::unique_ptr<planners::Planner> planner) {
+  return std::unique_ptr<PlannerType>(&dynamic_cast<PlannerType&>(*planner.release()));
+}
 
 // Calls plan() with `work_per_tick` until the path runs from the robot to the goal, at most
 // `ticks` times; returns whether it does.

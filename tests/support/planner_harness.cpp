@@ -5,6 +5,7 @@
 #include "geometry/collision/map_collision_checker.h"
 #include "geometry/maps/map_reader.h"
 #include "support/exact_oracle.h"
+#include "support/fixed_problem.h"
 
 namespace replan::testing {
 
@@ -16,26 +17,18 @@ HarnessResult plan_on_static_map(const planners::PlannerDescription& planner, co
   for (int run = 0; run < runs; ++run) {
     const geometry::CollisionChecker known = geometry::make_collision_checker(map, geometry::HiddenObstacles::included);
     geometry::LookupCounter lookups;
-    planners::PlannerSetup setup;
-    setup.lookups = &lookups;
-    setup.random = Random::stream({0x7e57, static_cast<std::uint64_t>(run)});
-    for (const auto& declaration : planner.parameters) setup.parameters[declaration.name] = declaration.default_value;
-    for (const auto& [name, value] : overrides) setup.parameters[name] = value;
-    const auto planning = planner.make(std::move(setup));
+    const auto planning =
+        planners::make_planner(planner, Random::stream({0x7e57, static_cast<std::uint64_t>(run)}), lookups, overrides);
     const planners::WorldChanges no_changes;
     const planners::PlanningContext context{*map.start, *map.goal, known, no_changes, 0};
     ++result.runs;
-    for (int tick = 0; tick < ticks; ++tick) {
-      planning->plan(context, planners::Budget::of_work(work_per_tick, known, lookups));
-      const planners::Path& path = planning->path();
-      if (path.size() < 2 || path.front() != *map.start || path.back() != *map.goal) continue;
-      bool free = true;
-      for (std::size_t i = 1; i < path.size(); ++i) {
-        free = free && oracle.is_free({path.waypoints()[i - 1], path.waypoints()[i]});
-      }
-      ++(free ? result.certified : result.uncertified);
-      break;
+    if (!plan_until_path(*planning, context, lookups, ticks, work_per_tick)) continue;
+    const planners::Path& path = planning->path();
+    bool free = true;
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      free = free && oracle.is_free({path.waypoints()[i - 1], path.waypoints()[i]});
     }
+    ++(free ? result.certified : result.uncertified);
   }
   return result;
 }
