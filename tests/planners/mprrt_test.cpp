@@ -202,9 +202,9 @@ TEST_CASE("MP-RRT reconnects a subtree cut off by obstacles that then move away"
   const Point start = *map.start;
   const Point goal = *map.goal;
   const WorldChanges no_changes;
-  for (int tick = 0; tick < 100 && !planner->may_advance(); ++tick) {
-    planner->plan({start, goal, known, no_changes, 0}, Budget::of_work(2000, known, lookups));
-  }
+  const PlanningContext unchanged{start, goal, known, no_changes, 0};
+  // mprrt-noadv offers a path to the goal only once its trees are joined.
+  REQUIRE(replan::testing::plan_until_path(*planner, unchanged, lookups, 100));
   REQUIRE(planner->may_advance());
   const std::vector<Point> path = planner->path().waypoints();
   REQUIRE(path.size() >= 9);
@@ -270,9 +270,7 @@ TEST_CASE("MP-RRT reconnects a subtree cut off by obstacles that then move away"
     for (const Edge& edge : undirected(saved_edges)) CHECK(in_search.count(edge) == 1);
   }
   REQUIRE(reconnected);
-  for (int tick = 0; tick < 100 && !planner->may_advance(); ++tick) {
-    planner->plan({start, goal, known, no_changes, 0}, Budget::of_work(2000, known, lookups));
-  }
+  if (!planner->may_advance()) replan::testing::plan_until_path(*planner, unchanged, lookups, 100);
   REQUIRE(planner->may_advance());
   const Path& found = planner->path();
   CHECK(found.front() == start);
