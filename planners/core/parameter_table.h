@@ -65,7 +65,7 @@ class ParameterTable {
             [access](Settings& settings, double value) { access(settings) = static_cast<Field>(std::llround(value)); }};
   }
 
-  ParameterTable(std::vector<Entry> entries) : entries_(std::move(entries)) {}
+  explicit ParameterTable(std::vector<Entry> entries) : entries_(std::move(entries)) {}
 
   std::vector<ParameterDeclaration> declarations() const {
     std::vector<ParameterDeclaration> declarations;
