@@ -14,6 +14,7 @@
 #include "geometry/maps/map_reader.h"
 #include "planners/mprrt/forest.h"
 #include "support/dynamic_office.h"
+#include "support/fixed_problem.h"
 #include "support/planner_harness.h"
 #include "support/test_files.h"
 
@@ -34,7 +35,6 @@ using replan::planners::MpRrt;
 using replan::planners::ParameterValues;
 using replan::planners::Path;
 using replan::planners::PlannerDescription;
-using replan::planners::PlannerSetup;
 using replan::planners::PlanningContext;
 using replan::planners::RrtTree;
 using replan::planners::WorldChanges;
@@ -47,13 +47,8 @@ replan::geometry::Map office() { return replan::geometry::read_map(source("data/
 
 std::unique_ptr<MpRrt> make_mprrt(const PlannerDescription& description, LookupCounter& lookups, std::uint64_t seed,
                                   const ParameterValues& overrides = {}) {
-  PlannerSetup setup;
-  setup.lookups = &lookups;
-  setup.random = Random(seed);
-  for (const auto& declaration : description.parameters) setup.parameters[declaration.name] = declaration.default_value;
-  for (const auto& [name, value] : overrides) setup.parameters[name] = value;
-  std::unique_ptr<replan::planners::Planner> planner = description.make(std::move(setup));
-  return std::unique_ptr<MpRrt>(dynamic_cast<MpRrt*>(planner.release()));
+  return replan::testing::planner_as<MpRrt>(
+      replan::planners::make_planner(description, Random(seed), lookups, overrides));
 }
 
 // A chain of `size` nodes going right from (0, 0), one unit apart.
@@ -207,9 +202,9 @@ TEST_CASE("MP-RRT reconnects a subtree cut off by obstacles that then move away"
   const Point start = *map.start;
   const Point goal = *map.goal;
   const WorldChanges no_changes;
-  for (int tick = 0; tick < 100 && !planner->may_advance(); ++tick) {
-    planner->plan({start, goal, known, no_changes, 0}, Budget::of_work(2000, known, lookups));
-  }
+  const PlanningContext unchanged{start, goal, known, no_changes, 0};
+  // mprrt-noadv offers a path to the goal only once its trees are joined.
+  REQUIRE(replan::testing::plan_until_path(*planner, unchanged, lookups, 100));
   REQUIRE(planner->may_advance());
   const std::vector<Point> path = planner->path().waypoints();
   REQUIRE(path.size() >= 9);
@@ -275,9 +270,7 @@ TEST_CASE("MP-RRT reconnects a subtree cut off by obstacles that then move away"
     for (const Edge& edge : undirected(saved_edges)) CHECK(in_search.count(edge) == 1);
   }
   REQUIRE(reconnected);
-  for (int tick = 0; tick < 100 && !planner->may_advance(); ++tick) {
-    planner->plan({start, goal, known, no_changes, 0}, Budget::of_work(2000, known, lookups));
-  }
+  if (!planner->may_advance()) replan::testing::plan_until_path(*planner, unchanged, lookups, 100);
   REQUIRE(planner->may_advance());
   const Path& found = planner->path();
   CHECK(found.front() == start);
