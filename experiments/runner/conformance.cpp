@@ -16,6 +16,7 @@
 #include "geometry/base/number_text.h"
 #include "geometry/collision/map_collision_checker.h"
 #include "geometry/maps/map_reader.h"
+#include "planners/catalogue/make_planner.h"
 
 namespace replan::experiments {
 namespace {
@@ -58,12 +59,8 @@ std::string point_text(geometry::Point p) { return "(" + number_text(p.x) + ", "
 // for `seed` and a look-up counter of its own.
 std::unique_ptr<planners::Planner> build_planner(const planners::PlannerDescription& planner, const Scenario& scenario,
                                                  geometry::LookupCounter& lookups, int seed) {
-  planners::PlannerSetup setup;
-  setup.nearest_neighbors = scenario.nearest_neighbors;
-  setup.lookups = &lookups;
-  setup.random = Random::stream({static_check_stream, static_cast<std::uint64_t>(seed)});
-  setup.parameters = resolve_planner_parameters(scenario, planner);
-  return planner.make(std::move(setup));
+  return planners::make_planner(planner, Random::stream({static_check_stream, static_cast<std::uint64_t>(seed)}),
+                                lookups, resolve_planner_parameters(scenario, planner), scenario.nearest_neighbors);
 }
 
 ConformanceCheck check_defaults(const planners::PlannerDescription& planner) {
