@@ -16,6 +16,7 @@ packages=(
   gnuplot-nox                        # the figures (svg and pdfcairo terminals)
   texlive-latex-base texlive-latex-recommended lmodern # the paper: pdflatex, booktabs, caption, microtype
   poppler-utils                      # pdftotext: the paper's test reads it back
+  chromium                           # headless browser: the replay page's test opens it
 )
 
 missing=()

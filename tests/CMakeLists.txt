@@ -85,3 +85,9 @@ if(OMPL_FOUND)
 else()
   add_cli_failure(ompl_absent "replan was built without OMPL" run data/scenarios/static-map1.toml --planner ompl:RRTConnect)
 endif()
+
+# The replay page in headless Chromium (Debian's chromium, from scripts/install-deps.sh);
+# skipped, saying so, where it is not installed.
+add_test(NAME browser_replay_page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/view_test.sh $<TARGET_FILE:replan>
+                                          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
+set_tests_properties(browser_replay_page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -51,6 +51,9 @@ void add_run(CLI::App& app, replan::experiments::RunCommandOptions& options) {
   run->add_option("--variant", options.variant, "Which scenario of a sweep file, by name");
   run->add_option("--trace", options.trace, "Write every tick as CSV to this file");
   run->add_option("--svg", options.svg, "Draw the run as SVG to this file");
+  run->add_option("--html", options.html,
+                  "Write a replay of the run to this file: one self-contained HTML page to open in a browser "
+                  "(play, pause, step, scrub; #tick=N in its address shows tick N)");
   run->callback([&options] { replan::experiments::run_run(options, std::cout); });
 }
 

@@ -6,6 +6,7 @@
 #include "experiments/scenario/planner_parameters.h"
 #include "experiments/scenario/scenario_error.h"
 #include "experiments/scenario/scenario_reader.h"
+#include "experiments/sim/replay_page.h"
 #include "experiments/sim/simulation.h"
 #include "experiments/sim/svg_writer.h"
 
@@ -58,10 +59,16 @@ void run_run(const RunCommandOptions& options, std::ostream& out) {
     outputs.picture = &picture;
     outputs.map = &map;
   }
+  RunReplay replay;
+  if (options.html) outputs.replay = &replay;
   const RunRecord record = simulate_run(scenario, *planner, options.run, outputs);
   if (options.svg) {
     std::ofstream svg = open_output(*options.svg);
     write_svg(picture, svg);
+  }
+  if (options.html) {
+    std::ofstream html = open_output(*options.html);
+    write_replay_page(replay, html);
   }
   write_json(record, out);
 }

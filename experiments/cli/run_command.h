@@ -1,5 +1,5 @@
 // `replan run`: one run of one planner in one scenario, its record as JSON on standard
-// output, and optionally its per-tick trace and a picture.
+// output, and optionally its per-tick trace, a picture and a replay page.
 #pragma once
 
 #include <filesystem>
@@ -16,6 +16,7 @@ struct RunCommandOptions {
   std::optional<std::string> variant;  // which scenario of a sweep file
   std::optional<std::filesystem::path> trace;
   std::optional<std::filesystem::path> svg;
+  std::optional<std::filesystem::path> html;  // the replay page
 };
 
 // Throws ScenarioError, MapError or std::runtime_error with a message for the user.

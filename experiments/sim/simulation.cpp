@@ -114,6 +114,11 @@ RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescript
     write_trace_header(world, *outputs.trace);
     write_trace_row(world, 0, false, *outputs.trace);
   }
+  const std::string title = planner.name + " on " + scenario.name + ", run " + std::to_string(run);
+  if (outputs.replay) {
+    outputs.replay->start(world, scenario.tick_seconds, title);
+    outputs.replay->record_tick(world, *planning, lookups.lookups);
+  }
 
   while (world.robot() != goal && world.now() < scenario.cutoff_seconds) {
     bool moved = false;
@@ -152,7 +157,9 @@ RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescript
     robot_path.push_back(world.robot());
     record_trails();
     if (outputs.trace) write_trace_row(world, record.ticks, moved, *outputs.trace);
+    if (outputs.replay) outputs.replay->record_tick(world, *planning, lookups.lookups);
   }
+  if (outputs.replay) outputs.replay->finish(world, *planning);
 
   record.success = world.robot() == goal;
   if (record.success) record.time_to_goal = world.now();
@@ -167,7 +174,7 @@ RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescript
   if (outputs.picture && outputs.map) {
     *outputs.map = world.map();
     RunPicture& picture = *outputs.picture;
-    picture.title = planner.name + " on " + scenario.name + ", run " + std::to_string(run);
+    picture.title = title;
     picture.map = outputs.map;
     picture.revealed = world.revealed();
     picture.robot_half_size = world.map().robot_half_size;

@@ -7,6 +7,7 @@
 #include "experiments/scenario/scenario.h"
 #include "experiments/sim/run_picture.h"
 #include "experiments/sim/run_record.h"
+#include "experiments/sim/run_replay.h"
 #include "planners/catalogue/planner_catalogue.h"
 
 namespace replan::experiments {
@@ -16,6 +17,7 @@ struct RunOutputs {
   std::ostream* trace = nullptr;  // one CSV row a tick
   RunPicture* picture = nullptr;  // filled at the end; its map pointer stays valid with `map`
   geometry::Map* map = nullptr;   // receives the true map the picture draws
+  RunReplay* replay = nullptr;    // filled tick by tick, for replay_page.h
 };
 
 // A run is determined by (scenario, planner, run index). Throws ScenarioError for a

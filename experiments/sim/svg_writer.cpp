@@ -1,13 +1,12 @@
 #include "experiments/sim/svg_writer.h"
 
 #include <algorithm>
-#include <array>
-#include <charconv>
-#include <limits>
 #include <ostream>
 #include <string>
 #include <string_view>
 #include <utility>
+
+#include "experiments/sim/drawing_number.h"
 
 namespace replan::experiments {
 
@@ -35,18 +34,6 @@ constexpr double goal_cross_half_length = 5;
 constexpr double contact_radius = 4;
 // A point robot (half-size 0) is still drawn as a square one can see.
 constexpr double smallest_marker_half_size = 2;
-
-// Fixed-point with two decimals, trailing zeros dropped: "50", "12.35", "0.1".
-std::string format_number(double value) {
-  std::array<char, std::numeric_limits<double>::max_exponent10 + 8> buffer{};
-  const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::fixed, 2).ptr;
-  std::string text(buffer.data(), end);
-  if (text.find('.') != std::string::npos) {
-    text.erase(text.find_last_not_of('0') + 1);
-    if (text.back() == '.') text.pop_back();
-  }
-  return text == "-0" ? "0" : text;
-}
 
 std::string escape_xml(std::string_view text) {
   std::string escaped;
@@ -83,8 +70,8 @@ double squared_distance_to_segment(Point p, Point source, Point target) {
 }
 
 void write_box_attributes(const Box& box, std::ostream& out) {
-  out << " x=\"" << format_number(box.min.x) << "\" y=\"" << format_number(box.min.y) << "\" width=\""
-      << format_number(box.width()) << "\" height=\"" << format_number(box.height()) << '"';
+  out << " x=\"" << drawing_number(box.min.x) << "\" y=\"" << drawing_number(box.min.y) << "\" width=\""
+      << drawing_number(box.width()) << "\" height=\"" << drawing_number(box.height()) << '"';
 }
 
 Box square_around(Point centre, double half_size) {
@@ -95,17 +82,17 @@ Box square_around(Point centre, double half_size) {
 void write_points_attribute(const std::vector<Point>& points, std::ostream& out) {
   out << " points=\"";
   for (std::size_t i = 0; i < points.size(); ++i) {
-    out << (i == 0 ? "" : " ") << format_number(points[i].x) << ',' << format_number(points[i].y);
+    out << (i == 0 ? "" : " ") << drawing_number(points[i].x) << ',' << drawing_number(points[i].y);
   }
   out << '"';
 }
 
 void write_header(const RunPicture& picture, std::ostream& out) {
   const Box& bounds = picture.map->bounds;
-  const std::string width = format_number(bounds.width()), height = format_number(bounds.height());
+  const std::string width = drawing_number(bounds.width()), height = drawing_number(bounds.height());
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << format_number(bounds.min.x) << ' '
-      << format_number(bounds.min.y) << ' ' << width << ' ' << height << "\" width=\"" << width << "\" height=\""
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << drawing_number(bounds.min.x) << ' '
+      << drawing_number(bounds.min.y) << ' ' << width << ' ' << height << "\" width=\"" << width << "\" height=\""
       << height << "\">\n"
       << "<title>" << escape_xml(picture.title) << "</title>\n"
       << "<rect id=\"background\"";
@@ -121,9 +108,9 @@ void write_tree(const std::vector<geometry::Segment>& edges, std::ostream& out) 
   out << "<path id=\"tree\" fill=\"none\" stroke=\"" << tree_colour << "\" stroke-width=\"0.5\" d=\"";
   for (std::size_t i = 0; i < edges.size(); ++i) {
     if (i == 0 || edges[i].source != edges[i - 1].target) {
-      out << 'M' << format_number(edges[i].source.x) << ' ' << format_number(edges[i].source.y);
+      out << 'M' << drawing_number(edges[i].source.x) << ' ' << drawing_number(edges[i].source.y);
     }
-    out << 'L' << format_number(edges[i].target.x) << ' ' << format_number(edges[i].target.y);
+    out << 'L' << drawing_number(edges[i].target.x) << ' ' << drawing_number(edges[i].target.y);
   }
   out << "\"/>\n";
 }
@@ -150,8 +137,8 @@ void write_walls(const geometry::Map& map, std::ostream& out) {
   for (const geometry::Obstacle& obstacle : map.obstacles) {
     if (obstacle.kind != ObstacleKind::static_obstacle) continue;
     const Box& box = obstacle.box;
-    path += 'M' + format_number(box.min.x) + ' ' + format_number(box.min.y) + 'h' + format_number(box.width()) + 'v' +
-            format_number(box.height()) + 'h' + format_number(-box.width()) + 'z';
+    path += 'M' + drawing_number(box.min.x) + ' ' + drawing_number(box.min.y) + 'h' + drawing_number(box.width()) +
+            'v' + drawing_number(box.height()) + 'h' + drawing_number(-box.width()) + 'z';
   }
   if (path.empty()) return;
   out << "<path id=\"walls\" fill=\"" << wall_colour << "\" d=\"" << path << "\"/>\n";
@@ -218,9 +205,10 @@ void write_markers(const RunPicture& picture, std::ostream& out) {
 
   const Point goal = picture.goal;
   out << "<path id=\"goal\" fill=\"none\" stroke=\"" << goal_colour << "\" stroke-width=\"1.5\" d=\"M"
-      << format_number(goal.x - goal_cross_half_length) << ' ' << format_number(goal.y) << 'h'
-      << format_number(2 * goal_cross_half_length) << 'M' << format_number(goal.x) << ' '
-      << format_number(goal.y - goal_cross_half_length) << 'v' << format_number(2 * goal_cross_half_length) << "\"/>\n";
+      << drawing_number(goal.x - goal_cross_half_length) << ' ' << drawing_number(goal.y) << 'h'
+      << drawing_number(2 * goal_cross_half_length) << 'M' << drawing_number(goal.x) << ' '
+      << drawing_number(goal.y - goal_cross_half_length) << 'v' << drawing_number(2 * goal_cross_half_length)
+      << "\"/>\n";
 
   const Point robot = picture.robot_path.empty() ? picture.start : picture.robot_path.back();
   out << "<rect id=\"robot\"";
@@ -232,8 +220,8 @@ void write_contacts(const std::vector<Point>& contacts, std::ostream& out) {
   if (contacts.empty()) return;
   out << "<g id=\"contacts\" fill=\"none\" stroke=\"" << contact_colour << "\" stroke-width=\"1.5\">\n";
   for (const Point& contact : contacts) {
-    out << "<circle cx=\"" << format_number(contact.x) << "\" cy=\"" << format_number(contact.y) << "\" r=\""
-        << format_number(contact_radius) << "\"/>\n";
+    out << "<circle cx=\"" << drawing_number(contact.x) << "\" cy=\"" << drawing_number(contact.y) << "\" r=\""
+        << drawing_number(contact_radius) << "\"/>\n";
   }
   out << "</g>\n";
 }

@@ -1,5 +1,6 @@
 // The per-tick trace of a run as CSV: tick,time,robot_x,robot_y,moved, then
-// obs<id>_x,obs<id>_y for every moving obstacle, positions at the end of the tick.
+// obs<id>_x,obs<id>_y for every moving obstacle, positions at the end of the tick. A comment
+// line starting with # comes first and says the units and sizes, so the file explains itself.
 #pragma once
 
 #include <ostream>

@@ -95,9 +95,14 @@ TEST_CASE("a run repeated with its seed is identical; another seed differs", "[s
   CHECK(first_trace == again_trace);
   CHECK(first_trace != other_trace);
   CHECK_FALSE(same_record(first, other));
-  // The header names every moving obstacle; each tick is one row.
-  CHECK(first_trace.rfind("tick,time,robot_x,robot_y,moved,obs", 0) == 0);
-  CHECK(static_cast<std::uint64_t>(std::count(first_trace.begin(), first_trace.end(), '\n')) == first.ticks + 2);
+  // A comment line with the units and sizes, then the header naming every moving obstacle
+  // (ids after the map's 36 walls); each tick is one row.
+  CHECK(first_trace.rfind("# tick: ", 0) == 0);
+  const std::string second_line = first_trace.substr(first_trace.find('\n') + 1);
+  CHECK(second_line.rfind("tick,time,robot_x,robot_y,moved,obs36_x,obs36_y,obs37_x", 0) == 0);
+  CHECK(first_trace.find("half-size 5; moved") != std::string::npos);
+  CHECK(first_trace.find("moving ones start at 36.") != std::string::npos);
+  CHECK(static_cast<std::uint64_t>(std::count(first_trace.begin(), first_trace.end(), '\n')) == first.ticks + 3);
 }
 
 TEST_CASE("an unreachable goal ends at the cutoff without success", "[simulation]") {
