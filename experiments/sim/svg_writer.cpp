@@ -35,6 +35,17 @@ constexpr double contact_radius = 4;
 // A point robot (half-size 0) is still drawn as a square one can see.
 constexpr double smallest_marker_half_size = 2;
 
+// The legend is a strip below the map in two columns, its letters a 80th of the map's width
+// (10 units on the thesis's 800-wide maps), so it reads the same at any map size.
+constexpr double legend_letters_per_width = 80;
+constexpr std::size_t legend_rows = 6;
+constexpr double legend_line_spacing = 1.6;  // in letter heights
+
+double legend_letter(const Box& bounds) { return bounds.width() / legend_letters_per_width; }
+double legend_height(const Box& bounds) {
+  return (legend_line_spacing * static_cast<double>(legend_rows) + 1) * legend_letter(bounds);
+}
+
 std::string escape_xml(std::string_view text) {
   std::string escaped;
   for (const char c : text) {
@@ -89,7 +100,8 @@ void write_points_attribute(const std::vector<Point>& points, std::ostream& out)
 
 void write_header(const RunPicture& picture, std::ostream& out) {
   const Box& bounds = picture.map->bounds;
-  const std::string width = drawing_number(bounds.width()), height = drawing_number(bounds.height());
+  const std::string width = drawing_number(bounds.width()),
+                    height = drawing_number(bounds.height() + legend_height(bounds));
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << drawing_number(bounds.min.x) << ' '
       << drawing_number(bounds.min.y) << ' ' << width << ' ' << height << "\" width=\"" << width << "\" height=\""
@@ -226,6 +238,72 @@ void write_contacts(const std::vector<Point>& contacts, std::ostream& out) {
   out << "</g>\n";
 }
 
+// What each mark of the picture means, with a sample drawn as in the picture.
+void write_legend(const RunPicture& picture, std::ostream& out) {
+  const Box& bounds = picture.map->bounds;
+  const double u = legend_letter(bounds);
+  const std::string moving_side = drawing_number(2 * picture.moving_half_size);
+  const std::string robot_side = drawing_number(2 * picture.robot_half_size);
+  const std::string fill = "fill=\"";
+  const std::string line = "fill=\"none\" stroke-width=\"" + drawing_number(0.25 * u) + "\" stroke=\"";
+  enum class Sample { box, line, cross, ring };
+  struct Entry {
+    Sample sample;
+    std::string style;
+    std::string text;
+  };
+  const std::vector<Entry> entries{
+      {Sample::box, fill + std::string(wall_colour) + '"', "wall (known from the start)"},
+      {Sample::box, fill + std::string(hidden_colour) + '"', "hidden obstacle the robot sensed"},
+      {Sample::box, line + std::string(unsensed_outline_colour) + "\" stroke-dasharray=\"2 1\"",
+       "hidden obstacle never sensed"},
+      {Sample::box, fill + std::string(moving_colour) + '"',
+       "moving obstacle at the end, " + moving_side + " x " + moving_side + " units"},
+      {Sample::line, line + std::string(trail_colour) + '"', "where the moving obstacles went"},
+      {Sample::box, fill + std::string(robot_colour) + '"',
+       "robot at the end, " + robot_side + " x " + robot_side + " units"},
+      {Sample::box, line + std::string(robot_colour) + '"', "the robot's start"},
+      {Sample::line, line + std::string(robot_colour) + '"', "path the robot drove"},
+      {Sample::line, line + std::string(plan_colour) + "\" stroke-dasharray=\"3 2\"", "planner's last path"},
+      {Sample::line, line + std::string(tree_colour) + '"', "planner's tree at the end"},
+      {Sample::cross, line + std::string(goal_colour) + '"', "goal"},
+      {Sample::ring, line + std::string(contact_colour) + '"', "contact: the robot touched an obstacle"},
+  };
+  out << "<g id=\"legend\" font-family=\"sans-serif\" font-size=\"" << drawing_number(u) << "\">\n<rect x=\""
+      << drawing_number(bounds.min.x) << "\" y=\"" << drawing_number(bounds.max.y) << "\" width=\""
+      << drawing_number(bounds.width()) << "\" height=\"" << drawing_number(legend_height(bounds))
+      << "\" fill=\"#ffffff\"/>\n";
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Entry& entry = entries[i];
+    const double x = bounds.min.x + u + static_cast<double>(i / legend_rows) * bounds.width() / 2;
+    const double y = bounds.max.y + u * (0.5 + legend_line_spacing * static_cast<double>(i % legend_rows));
+    const Box sample{{x, y}, {x + 1.6 * u, y + u}};
+    const Point middle{x + 0.8 * u, y + 0.5 * u};
+    switch (entry.sample) {
+      case Sample::box:
+        out << "<rect";
+        write_box_attributes(sample, out);
+        break;
+      case Sample::line:
+        out << "<path d=\"M" << drawing_number(sample.min.x) << ' ' << drawing_number(middle.y) << 'H'
+            << drawing_number(sample.max.x) << '"';
+        break;
+      case Sample::cross:
+        out << "<path d=\"M" << drawing_number(middle.x - 0.5 * u) << ' ' << drawing_number(middle.y) << 'h'
+            << drawing_number(u) << 'M' << drawing_number(middle.x) << ' ' << drawing_number(sample.min.y) << 'v'
+            << drawing_number(u) << '"';
+        break;
+      case Sample::ring:
+        out << "<circle cx=\"" << drawing_number(middle.x) << "\" cy=\"" << drawing_number(middle.y) << "\" r=\""
+            << drawing_number(0.45 * u) << '"';
+        break;
+    }
+    out << ' ' << entry.style << "/>\n<text x=\"" << drawing_number(x + 2.2 * u) << "\" y=\""
+        << drawing_number(y + 0.85 * u) << "\">" << escape_xml(entry.text) << "</text>\n";
+  }
+  out << "</g>\n";
+}
+
 }  // namespace
 
 std::vector<Point> simplify_polyline(const std::vector<Point>& points, double tolerance) {
@@ -272,6 +350,7 @@ void write_svg(const RunPicture& picture, std::ostream& out) {
   write_moving_obstacles(picture, out);
   write_markers(picture, out);
   write_contacts(picture.contacts, out);
+  write_legend(picture, out);
   out << "</svg>\n";
 }
 

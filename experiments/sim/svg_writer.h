@@ -9,8 +9,8 @@
 
 namespace replan::experiments {
 
-// The viewBox is the map's bounds, one unit one pixel; map coordinates are already y-down
-// like SVG's. Numbers are written with at most two decimals. The robot's path and the
+// The viewBox is the map's bounds and a legend strip below them, one unit one pixel; map
+// coordinates are already y-down like SVG's. Numbers are written with at most two decimals. The robot's path and the
 // trails are simplified with `drawing_tolerance`. Requires picture.map.
 void write_svg(const RunPicture& picture, std::ostream& out);
 

@@ -220,15 +220,18 @@ TEST_CASE("a full picture is well-formed SVG over the map's bounds", "[svg]") {
   const XmlElement svg = parse_xml(render(full_picture(map)));
   CHECK(svg.name == "svg");
   CHECK(svg.attributes.at("xmlns") == "http://www.w3.org/2000/svg");
-  CHECK(svg.attributes.at("viewBox") == "0 0 200 100");
+  // The map, then the legend's strip: six lines of 1.6 letters and one letter of margin,
+  // a letter being 200 / 80 = 2.5 units: 26.5 units.
+  CHECK(svg.attributes.at("viewBox") == "0 0 200 126.5");
   CHECK(svg.attributes.at("width") == "200");
-  CHECK(svg.attributes.at("height") == "100");
+  CHECK(svg.attributes.at("height") == "126.5");
   REQUIRE(children_named(&svg, "title") == 1);
   CHECK(std::find_if(svg.children.begin(), svg.children.end(), [](const XmlElement& e) {
           return e.name == "title";
         })->text == "RRT & co <test>");
-  for (const char* id : {"background", "tree", "moving-trails", "walls", "hidden-revealed", "hidden-unrevealed",
-                         "robot-path", "final-plan", "moving-obstacles", "start", "goal", "robot", "contacts"}) {
+  for (const char* id :
+       {"background", "tree", "moving-trails", "walls", "hidden-revealed", "hidden-unrevealed", "robot-path",
+        "final-plan", "moving-obstacles", "start", "goal", "robot", "contacts", "legend"}) {
     INFO(id);
     CHECK(find_by_id(svg, id) != nullptr);
   }
@@ -239,7 +242,35 @@ TEST_CASE("a viewBox not at the origin is the bounds too", "[svg]") {
   map.bounds = {{-10.5, 20}, {89.5, 70}};
   RunPicture picture;
   picture.map = &map;
-  CHECK(parse_xml(render(picture)).attributes.at("viewBox") == "-10.5 20 100 50");
+  // 50 units of map and 10.6 letters of 100 / 80 units of legend.
+  CHECK(parse_xml(render(picture)).attributes.at("viewBox") == "-10.5 20 100 63.25");
+}
+
+TEST_CASE("the legend names every mark, with the obstacles' sizes, below the map", "[svg]") {
+  const Map map = small_map();
+  const XmlElement svg = parse_xml(render(full_picture(map)));
+  const XmlElement* legend = find_by_id(svg, "legend");
+  REQUIRE(legend != nullptr);
+  std::vector<std::string> texts;
+  for (const XmlElement& child : legend->children) {
+    if (child.name == "text") texts.push_back(child.text);
+    // Nothing of the legend covers the map: everything starts at or below its bottom, y = 100.
+    for (const char* y : {"y", "cy"}) {
+      if (child.attributes.count(y)) CHECK(std::stod(child.attributes.at(y)) >= 100);
+    }
+  }
+  const auto has = [&](const std::string& words) {
+    return std::any_of(texts.begin(), texts.end(),
+                       [&](const std::string& t) { return t.find(words) != std::string::npos; });
+  };
+  CHECK(texts.size() == 12);
+  CHECK(has("moving obstacle at the end, 10 x 10 units"));
+  CHECK(has("robot at the end, 10 x 10 units"));
+  CHECK(has("hidden obstacle the robot sensed"));
+  CHECK(has("hidden obstacle never sensed"));
+  CHECK(has("contact"));
+  CHECK(has("goal"));
+  CHECK(has("planner's tree"));
 }
 
 TEST_CASE("every moving obstacle is a square at its last position with a trail", "[svg]") {

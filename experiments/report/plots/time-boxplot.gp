@@ -6,7 +6,7 @@
 # styles, title, arrivals (how many runs reached the goal: with none, the axes say so).
 load plots."/style.gp"
 set title title
-set ylabel "time to goal [s]"
+set ylabel "time to goal [s], log scale"
 set logscale y
 set ytics (1, 2, 3, 5, 7, 10, 15, 20, 30, 50, 70, 100, 150, 200, 300)
 set mytics 1
