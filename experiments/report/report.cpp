@@ -10,15 +10,47 @@
 #include "experiments/report/report_rankings.h"
 #include "experiments/report/report_summary.h"
 #include "experiments/report/report_thesis.h"
+#include "experiments/runner/column_dictionary.h"
 #include "experiments/runner/experiment_runs_file.h"
 
 namespace replan::experiments {
+namespace {
+
+// summary.csv, in its column order (report_summary.cpp writes it).
+const std::vector<ColumnEntry>& summary_file_dictionary() {
+  static const std::vector<ColumnEntry> columns{
+      {"scenario", "", "the scenario's name"},
+      {"planner", "", "the planner's name"},
+      {"runs", "count", "runs with status ok; the rates and means below are over them"},
+      {"errors", "count", "runs that threw, crashed or timed out (not in the statistics)"},
+      {"success_rate", "percent (0 to 100)", "share of the runs that reached the goal (the thesis's S.R.)"},
+      {"collision_checks_mean", "count", "mean collision checks over every run (the thesis's C.C.)"},
+      {"lookups_mean", "count", "mean nearest-neighbour look-ups over every run (the thesis's N.N.)"},
+      {"time_mean", "simulated seconds", "mean time to goal over the successful runs, as the thesis's"},
+      {"time_std", "simulated seconds", "sample standard deviation (divisor n - 1) of those times; needs two"},
+      {"time_median", "simulated seconds", "median of those times"},
+      {"time_ci_low", "simulated seconds", "lower end of the 95 % percentile bootstrap interval of time_mean"},
+      {"time_ci_high", "simulated seconds", "upper end of that interval"},
+      {"success_without_contact_rate", "percent (0 to 100)", "share of the runs that reached the goal untouched"},
+      {"reference", "", "the planner this row's times are tested against, when they are"},
+      {"reference_pairs", "count", "runs (same index) that both this planner and the reference finished"},
+      {"wilcoxon_z", "standard normal", "Wilcoxon signed-rank statistic of the paired times, normal approximation"},
+      {"wilcoxon_p", "probability", "its two-sided p-value"},
+  };
+  return columns;
+}
+
+}  // namespace
 
 void write_report(const ReportOptions& options) {
   namespace fs = std::filesystem;
   const fs::path runs_file = options.folder / "runs.csv";
   const Summary summary = summarize(read_runs_file(runs_file), options.reference);
   write_summary_csv(summary, options.folder / "summary.csv");
+  write_column_dictionary(
+      options.folder,
+      {{"runs.csv", runs_file_description, &runs_file_dictionary()},
+       {"summary.csv", "One row per (scenario, planner), written by `replan report`.", &summary_file_dictionary()}});
 
   std::optional<ThesisReference> thesis;
   if (!options.thesis_reference.empty() && fs::exists(options.thesis_reference / "thesis.csv")) {

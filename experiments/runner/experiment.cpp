@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <thread>
 
+#include "experiments/runner/column_dictionary.h"
 #include "experiments/runner/experiment_manifest.h"
 #include "experiments/runner/experiment_plan.h"
 #include "experiments/runner/experiment_runner.h"
@@ -35,6 +36,7 @@ ExperimentOutcome run_experiment(const ExperimentOptions& options, std::ostream&
   fs::create_directories(options.out);
   RunsFileWriter runs_file(options.out / "runs.csv",
                            options.resume ? RunsFileWriter::Existing::keep : RunsFileWriter::Existing::discard);
+  write_column_dictionary(options.out, {{"runs.csv", runs_file_description, &runs_file_dictionary()}});
   Manifest manifest;
   if (options.resume) manifest = read_manifest(options.out).value_or(Manifest{});
   for (const ExperimentFile& experiment : plan.files()) {
