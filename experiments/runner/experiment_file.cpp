@@ -18,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::string_view known_keys = "name, scenarios, planners and runs";
+constexpr std::string_view known_keys = "name, scenarios, planners, runs and replays";
 
 std::size_t line_of(const toml::node& node) { return node.source().begin.line; }
 
@@ -36,6 +36,7 @@ class ExperimentFileReader {
     std::ranges::sort(entries, {}, [](const auto& entry) { return line_of(*entry.second); });
     const toml::array* scenario_files = nullptr;
     std::optional<std::int64_t> runs;
+    const toml::node* replays = nullptr;
     for (const auto& [key, node] : entries) {
       if (key == "name") {
         experiment_.name = string_value(*node, key);
@@ -49,6 +50,8 @@ class ExperimentFileReader {
           fail(line_of(*node), "runs must be a positive integer");
         }
         runs = integer->get();
+      } else if (key == "replays") {
+        replays = node;
       } else {
         fail(line_of(*node), "unknown key '" + key + "' (an experiment file has " + std::string(known_keys) + ")");
       }
@@ -56,6 +59,7 @@ class ExperimentFileReader {
     if (!scenario_files) fail(0, "needs scenarios = [\"FILE.toml\", ...], the scenario files to run");
     if (experiment_.planners.empty()) fail(0, "needs planners = [\"NAME\", ...] (replan list-planners lists them)");
     read_scenario_files(*scenario_files, runs);
+    if (replays) read_replays(*replays);
     return std::move(experiment_);
   }
 
@@ -119,6 +123,24 @@ class ExperimentFileReader {
         }
         experiment_.scenarios.push_back(std::move(scenario));
       }
+    }
+  }
+
+  // After the scenarios: every scenario must have each run asked for.
+  void read_replays(const toml::node& node) {
+    const toml::array* runs = node.as_array();
+    if (!runs) fail(line_of(node), "replays must be an array of run indices, e.g. replays = [0, 2]");
+    for (const toml::node& element : *runs) {
+      const auto* integer = element.as_integer();
+      if (!integer || integer->get() < 0) fail(line_of(element), "replays must hold run indices (integers from 0)");
+      for (const Scenario& scenario : experiment_.scenarios) {
+        if (integer->get() >= scenario.runs) {
+          fail(line_of(element), "replays asks for run " + std::to_string(integer->get()) + ", but scenario " +
+                                     scenario.name + " has runs 0.." + std::to_string(scenario.runs - 1));
+        }
+      }
+      const int run = static_cast<int>(integer->get());
+      if (std::ranges::find(experiment_.replays, run) == experiment_.replays.end()) experiment_.replays.push_back(run);
     }
   }
 

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "experiments/runner/experiment.h"
@@ -75,4 +77,34 @@ TEST_CASE("a malformed experiment file is refused before any run starts", "[runn
   std::ostringstream log;
   CHECK_THROWS_AS(run_experiment(options, log, ProgressLine::Style::log_lines), ScenarioError);
   CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("an experiment's replays are written as pages of the runs asked for", "[runner][replay]") {
+  const auto replays = read_experiment_file(experiment("tiny-replays"));
+  CHECK(replays.replays == std::vector<int>{2, 0});
+  check_refused("replay-out-of-range", "replay-out-of-range.toml", 4,
+                "replays asks for run 3, but scenario tiny-corridor has runs 0..2");
+
+  const fs::path out = fs::temp_directory_path() / ("replan-replays-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  ExperimentOptions options;
+  options.files = {experiment("tiny-replays")};
+  options.out = out;
+  options.jobs = 1;
+  std::ostringstream log;
+  replan::experiments::run_experiment(options, log, ProgressLine::Style::log_lines);
+  std::vector<std::string> pages;
+  for (const auto& entry : fs::directory_iterator(out / "replays")) pages.push_back(entry.path().filename().string());
+  std::ranges::sort(pages);
+  // Runs 0 and 2 of each of the three scenarios (the sweep is two), and nothing else.
+  CHECK(pages ==
+        std::vector<std::string>{"tiny-corridor_rrt-connect_run0.html", "tiny-corridor_rrt-connect_run2.html",
+                                 "tiny-speeds-100_rrt-connect_run0.html", "tiny-speeds-100_rrt-connect_run2.html",
+                                 "tiny-speeds-200_rrt-connect_run0.html", "tiny-speeds-200_rrt-connect_run2.html"});
+  std::ifstream page(out / "replays" / "tiny-speeds-200_rrt-connect_run2.html");
+  const std::string text{std::istreambuf_iterator<char>(page), std::istreambuf_iterator<char>()};
+  CHECK_THAT(text, Catch::StartsWith("<!DOCTYPE html>"));
+  CHECK_THAT(text, Catch::Contains("\"title\":\"rrt-connect on tiny-speeds-200, run 2\""));
+  CHECK_THAT(log.str(), Catch::Contains("6 replays written to"));
+  fs::remove_all(out);
 }
