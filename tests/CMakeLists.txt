@@ -122,3 +122,8 @@ set_tests_properties(install_and_plugin PROPERTIES TIMEOUT 900)
 # starts daemons, so it runs alone, and only as root (skipped otherwise).
 add_test(NAME slurm_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(slurm_array PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+# The replay page in headless Chromium (Debian's chromium, from scripts/install-deps.sh);
+# skipped, saying so, where it is not installed.
+add_test(NAME browser_replay_page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/view_test.sh $<TARGET_FILE:replan>
+                                          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
+set_tests_properties(browser_replay_page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::string_view known_keys = "name, scenarios, planners, plugins and runs";
+constexpr std::string_view known_keys = "name, scenarios, planners, plugins, runs and replays";
 
 std::size_t line_of(const toml::node& node) { return node.source().begin.line; }
 
@@ -39,6 +39,7 @@ class ExperimentFileReader {
     std::optional<std::int64_t> runs;
     // Before the planners, which may name the plugins' planners wherever the key stands.
     if (const toml::node* plugins = root.get("plugins")) load_plugins(nonempty_array(*plugins, "plugins"));
+    const toml::node* replays = nullptr;
     for (const auto& [key, node] : entries) {
       if (key == "plugins") continue;
       if (key == "name") {
@@ -53,6 +54,8 @@ class ExperimentFileReader {
           fail(line_of(*node), "runs must be a positive integer");
         }
         runs = integer->get();
+      } else if (key == "replays") {
+        replays = node;
       } else {
         fail(line_of(*node), "unknown key '" + key + "' (an experiment file has " + std::string(known_keys) + ")");
       }
@@ -60,6 +63,7 @@ class ExperimentFileReader {
     if (!scenario_files) fail(0, "needs scenarios = [\"FILE.toml\", ...], the scenario files to run");
     if (experiment_.planners.empty()) fail(0, "needs planners = [\"NAME\", ...] (replan list-planners lists them)");
     read_scenario_files(*scenario_files, runs);
+    if (replays) read_replays(*replays);
     return std::move(experiment_);
   }
 
@@ -134,6 +138,24 @@ class ExperimentFileReader {
         }
         experiment_.scenarios.push_back(std::move(scenario));
       }
+    }
+  }
+
+  // After the scenarios: every scenario must have each run asked for.
+  void read_replays(const toml::node& node) {
+    const toml::array* runs = node.as_array();
+    if (!runs) fail(line_of(node), "replays must be an array of run indices, e.g. replays = [0, 2]");
+    for (const toml::node& element : *runs) {
+      const auto* integer = element.as_integer();
+      if (!integer || integer->get() < 0) fail(line_of(element), "replays must hold run indices (integers from 0)");
+      for (const Scenario& scenario : experiment_.scenarios) {
+        if (integer->get() >= scenario.runs) {
+          fail(line_of(element), "replays asks for run " + std::to_string(integer->get()) + ", but scenario " +
+                                     scenario.name + " has runs 0.." + std::to_string(scenario.runs - 1));
+        }
+      }
+      const int run = static_cast<int>(integer->get());
+      if (std::ranges::find(experiment_.replays, run) == experiment_.replays.end()) experiment_.replays.push_back(run);
     }
   }
 

@@ -8,6 +8,7 @@
 #include "experiments/scenario/scenario.h"
 #include "experiments/sim/run_picture.h"
 #include "experiments/sim/run_record.h"
+#include "experiments/sim/run_replay.h"
 #include "planners/catalogue/planner_catalogue.h"
 
 namespace replan::experiments {
@@ -19,6 +20,7 @@ struct RunOutputs {
   geometry::Map* map = nullptr;   // receives the true map the picture draws
   // Work mode: what each plan() call spent of its budget (C.C. + N.N.), one a planning tick.
   std::vector<double>* tick_work = nullptr;
+  RunReplay* replay = nullptr;    // filled tick by tick, for replay_page.h
 };
 
 // A run is determined by (scenario, planner, run index). Throws ScenarioError for a

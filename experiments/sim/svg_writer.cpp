@@ -1,13 +1,12 @@
 #include "experiments/sim/svg_writer.h"
 
 #include <algorithm>
-#include <array>
-#include <charconv>
-#include <limits>
 #include <ostream>
 #include <string>
 #include <string_view>
 #include <utility>
+
+#include "experiments/sim/drawing_number.h"
 
 namespace replan::experiments {
 
@@ -36,16 +35,15 @@ constexpr double contact_radius = 4;
 // A point robot (half-size 0) is still drawn as a square one can see.
 constexpr double smallest_marker_half_size = 2;
 
-// Fixed-point with two decimals, trailing zeros dropped: "50", "12.35", "0.1".
-std::string format_number(double value) {
-  std::array<char, std::numeric_limits<double>::max_exponent10 + 8> buffer{};
-  const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::fixed, 2).ptr;
-  std::string text(buffer.data(), end);
-  if (text.find('.') != std::string::npos) {
-    text.erase(text.find_last_not_of('0') + 1);
-    if (text.back() == '.') text.pop_back();
-  }
-  return text == "-0" ? "0" : text;
+// The legend is a strip below the map in two columns, its letters a 80th of the map's width
+// (10 units on the thesis's 800-wide maps), so it reads the same at any map size.
+constexpr double legend_letters_per_width = 80;
+constexpr std::size_t legend_rows = 6;
+constexpr double legend_line_spacing = 1.6;  // in letter heights
+
+double legend_letter(const Box& bounds) { return bounds.width() / legend_letters_per_width; }
+double legend_height(const Box& bounds) {
+  return (legend_line_spacing * static_cast<double>(legend_rows) + 1) * legend_letter(bounds);
 }
 
 std::string escape_xml(std::string_view text) {
@@ -83,8 +81,8 @@ double squared_distance_to_segment(Point p, Point source, Point target) {
 }
 
 void write_box_attributes(const Box& box, std::ostream& out) {
-  out << " x=\"" << format_number(box.min.x) << "\" y=\"" << format_number(box.min.y) << "\" width=\""
-      << format_number(box.width()) << "\" height=\"" << format_number(box.height()) << '"';
+  out << " x=\"" << drawing_number(box.min.x) << "\" y=\"" << drawing_number(box.min.y) << "\" width=\""
+      << drawing_number(box.width()) << "\" height=\"" << drawing_number(box.height()) << '"';
 }
 
 Box square_around(Point centre, double half_size) {
@@ -95,17 +93,18 @@ Box square_around(Point centre, double half_size) {
 void write_points_attribute(const std::vector<Point>& points, std::ostream& out) {
   out << " points=\"";
   for (std::size_t i = 0; i < points.size(); ++i) {
-    out << (i == 0 ? "" : " ") << format_number(points[i].x) << ',' << format_number(points[i].y);
+    out << (i == 0 ? "" : " ") << drawing_number(points[i].x) << ',' << drawing_number(points[i].y);
   }
   out << '"';
 }
 
 void write_header(const RunPicture& picture, std::ostream& out) {
   const Box& bounds = picture.map->bounds;
-  const std::string width = format_number(bounds.width()), height = format_number(bounds.height());
+  const std::string width = drawing_number(bounds.width()),
+                    height = drawing_number(bounds.height() + legend_height(bounds));
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << format_number(bounds.min.x) << ' '
-      << format_number(bounds.min.y) << ' ' << width << ' ' << height << "\" width=\"" << width << "\" height=\""
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" << drawing_number(bounds.min.x) << ' '
+      << drawing_number(bounds.min.y) << ' ' << width << ' ' << height << "\" width=\"" << width << "\" height=\""
       << height << "\">\n"
       << "<title>" << escape_xml(picture.title) << "</title>\n"
       << "<rect id=\"background\"";
@@ -121,9 +120,9 @@ void write_tree(const std::vector<geometry::Segment>& edges, std::ostream& out) 
   out << "<path id=\"tree\" fill=\"none\" stroke=\"" << tree_colour << "\" stroke-width=\"0.5\" d=\"";
   for (std::size_t i = 0; i < edges.size(); ++i) {
     if (i == 0 || edges[i].source != edges[i - 1].target) {
-      out << 'M' << format_number(edges[i].source.x) << ' ' << format_number(edges[i].source.y);
+      out << 'M' << drawing_number(edges[i].source.x) << ' ' << drawing_number(edges[i].source.y);
     }
-    out << 'L' << format_number(edges[i].target.x) << ' ' << format_number(edges[i].target.y);
+    out << 'L' << drawing_number(edges[i].target.x) << ' ' << drawing_number(edges[i].target.y);
   }
   out << "\"/>\n";
 }
@@ -150,8 +149,8 @@ void write_walls(const geometry::Map& map, std::ostream& out) {
   for (const geometry::Obstacle& obstacle : map.obstacles) {
     if (obstacle.kind != ObstacleKind::static_obstacle) continue;
     const Box& box = obstacle.box;
-    path += 'M' + format_number(box.min.x) + ' ' + format_number(box.min.y) + 'h' + format_number(box.width()) + 'v' +
-            format_number(box.height()) + 'h' + format_number(-box.width()) + 'z';
+    path += 'M' + drawing_number(box.min.x) + ' ' + drawing_number(box.min.y) + 'h' + drawing_number(box.width()) +
+            'v' + drawing_number(box.height()) + 'h' + drawing_number(-box.width()) + 'z';
   }
   if (path.empty()) return;
   out << "<path id=\"walls\" fill=\"" << wall_colour << "\" d=\"" << path << "\"/>\n";
@@ -218,9 +217,10 @@ void write_markers(const RunPicture& picture, std::ostream& out) {
 
   const Point goal = picture.goal;
   out << "<path id=\"goal\" fill=\"none\" stroke=\"" << goal_colour << "\" stroke-width=\"1.5\" d=\"M"
-      << format_number(goal.x - goal_cross_half_length) << ' ' << format_number(goal.y) << 'h'
-      << format_number(2 * goal_cross_half_length) << 'M' << format_number(goal.x) << ' '
-      << format_number(goal.y - goal_cross_half_length) << 'v' << format_number(2 * goal_cross_half_length) << "\"/>\n";
+      << drawing_number(goal.x - goal_cross_half_length) << ' ' << drawing_number(goal.y) << 'h'
+      << drawing_number(2 * goal_cross_half_length) << 'M' << drawing_number(goal.x) << ' '
+      << drawing_number(goal.y - goal_cross_half_length) << 'v' << drawing_number(2 * goal_cross_half_length)
+      << "\"/>\n";
 
   const Point robot = picture.robot_path.empty() ? picture.start : picture.robot_path.back();
   out << "<rect id=\"robot\"";
@@ -232,8 +232,74 @@ void write_contacts(const std::vector<Point>& contacts, std::ostream& out) {
   if (contacts.empty()) return;
   out << "<g id=\"contacts\" fill=\"none\" stroke=\"" << contact_colour << "\" stroke-width=\"1.5\">\n";
   for (const Point& contact : contacts) {
-    out << "<circle cx=\"" << format_number(contact.x) << "\" cy=\"" << format_number(contact.y) << "\" r=\""
-        << format_number(contact_radius) << "\"/>\n";
+    out << "<circle cx=\"" << drawing_number(contact.x) << "\" cy=\"" << drawing_number(contact.y) << "\" r=\""
+        << drawing_number(contact_radius) << "\"/>\n";
+  }
+  out << "</g>\n";
+}
+
+// What each mark of the picture means, with a sample drawn as in the picture.
+void write_legend(const RunPicture& picture, std::ostream& out) {
+  const Box& bounds = picture.map->bounds;
+  const double u = legend_letter(bounds);
+  const std::string moving_side = drawing_number(2 * picture.moving_half_size);
+  const std::string robot_side = drawing_number(2 * picture.robot_half_size);
+  const std::string fill = "fill=\"";
+  const std::string line = "fill=\"none\" stroke-width=\"" + drawing_number(0.25 * u) + "\" stroke=\"";
+  enum class Sample { box, line, cross, ring };
+  struct Entry {
+    Sample sample;
+    std::string style;
+    std::string text;
+  };
+  const std::vector<Entry> entries{
+      {Sample::box, fill + std::string(wall_colour) + '"', "wall (known from the start)"},
+      {Sample::box, fill + std::string(hidden_colour) + '"', "hidden obstacle the robot sensed"},
+      {Sample::box, line + std::string(unsensed_outline_colour) + "\" stroke-dasharray=\"2 1\"",
+       "hidden obstacle never sensed"},
+      {Sample::box, fill + std::string(moving_colour) + '"',
+       "moving obstacle at the end, " + moving_side + " x " + moving_side + " units"},
+      {Sample::line, line + std::string(trail_colour) + '"', "where the moving obstacles went"},
+      {Sample::box, fill + std::string(robot_colour) + '"',
+       "robot at the end, " + robot_side + " x " + robot_side + " units"},
+      {Sample::box, line + std::string(robot_colour) + '"', "the robot's start"},
+      {Sample::line, line + std::string(robot_colour) + '"', "path the robot drove"},
+      {Sample::line, line + std::string(plan_colour) + "\" stroke-dasharray=\"3 2\"", "planner's last path"},
+      {Sample::line, line + std::string(tree_colour) + '"', "planner's tree at the end"},
+      {Sample::cross, line + std::string(goal_colour) + '"', "goal"},
+      {Sample::ring, line + std::string(contact_colour) + '"', "contact: the robot touched an obstacle"},
+  };
+  out << "<g id=\"legend\" font-family=\"sans-serif\" font-size=\"" << drawing_number(u) << "\">\n<rect x=\""
+      << drawing_number(bounds.min.x) << "\" y=\"" << drawing_number(bounds.max.y) << "\" width=\""
+      << drawing_number(bounds.width()) << "\" height=\"" << drawing_number(legend_height(bounds))
+      << "\" fill=\"#ffffff\"/>\n";
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Entry& entry = entries[i];
+    const double x = bounds.min.x + u + static_cast<double>(i / legend_rows) * bounds.width() / 2;
+    const double y = bounds.max.y + u * (0.5 + legend_line_spacing * static_cast<double>(i % legend_rows));
+    const Box sample{{x, y}, {x + 1.6 * u, y + u}};
+    const Point middle{x + 0.8 * u, y + 0.5 * u};
+    switch (entry.sample) {
+      case Sample::box:
+        out << "<rect";
+        write_box_attributes(sample, out);
+        break;
+      case Sample::line:
+        out << "<path d=\"M" << drawing_number(sample.min.x) << ' ' << drawing_number(middle.y) << 'H'
+            << drawing_number(sample.max.x) << '"';
+        break;
+      case Sample::cross:
+        out << "<path d=\"M" << drawing_number(middle.x - 0.5 * u) << ' ' << drawing_number(middle.y) << 'h'
+            << drawing_number(u) << 'M' << drawing_number(middle.x) << ' ' << drawing_number(sample.min.y) << 'v'
+            << drawing_number(u) << '"';
+        break;
+      case Sample::ring:
+        out << "<circle cx=\"" << drawing_number(middle.x) << "\" cy=\"" << drawing_number(middle.y) << "\" r=\""
+            << drawing_number(0.45 * u) << '"';
+        break;
+    }
+    out << ' ' << entry.style << "/>\n<text x=\"" << drawing_number(x + 2.2 * u) << "\" y=\""
+        << drawing_number(y + 0.85 * u) << "\">" << escape_xml(entry.text) << "</text>\n";
   }
   out << "</g>\n";
 }
@@ -284,6 +350,7 @@ void write_svg(const RunPicture& picture, std::ostream& out) {
   write_moving_obstacles(picture, out);
   write_markers(picture, out);
   write_contacts(picture.contacts, out);
+  write_legend(picture, out);
   out << "</svg>\n";
 }
 
