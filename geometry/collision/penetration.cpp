@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "geometry/exact/box_ops.h"
 #include "geometry/exact/contact.h"
@@ -66,7 +69,23 @@ struct PenetrationChecker::ExactBoxes {
   RationalBox free_bounds;             // the map shrunk exactly; the robot's centre must stay inside, open
 };
 
+namespace {
+
+// A rational has no infinity: a map or segment beyond the doubles' range is refused.
+void require_finite(const Box& box, const char* what) {
+  if (!std::isfinite(box.min.x) || !std::isfinite(box.min.y) || !std::isfinite(box.max.x) ||
+      !std::isfinite(box.max.y)) {
+    throw std::invalid_argument(std::string("penetration: ") + what + " has a coordinate that is not finite");
+  }
+}
+
+}  // namespace
+
 PenetrationChecker::PenetrationChecker(const Map& map) : exact_(std::make_unique<ExactBoxes>()) {
+  if (!std::isfinite(map.robot_half_size))
+    throw std::invalid_argument("penetration: the robot half-size is not finite");
+  require_finite(map.bounds, "the map's bounds");
+  for (const Obstacle& obstacle : map.obstacles) require_finite(obstacle.box, "an obstacle");
   const Rational r(map.robot_half_size);
   for (const Obstacle& obstacle : map.obstacles) {
     hulls_.push_back(inflate(obstacle.box, map.robot_half_size));
@@ -83,6 +102,7 @@ PenetrationChecker::~PenetrationChecker() = default;
 std::vector<Penetration> PenetrationChecker::penetrations(const Segment& segment) const {
   std::vector<Penetration> met;
   const Box reach = bounding_box(segment);
+  require_finite(reach, "the segment");
   for (std::size_t id = 0; id < hulls_.size(); ++id) {
     if (!overlaps(hulls_[id], reach)) continue;
     const Rational depth = depth_inside(segment, exact_->obstacles[id]);

@@ -1,8 +1,8 @@
 #include "geometry/maps/map_reader.h"
 
 #include <algorithm>
+#include <array>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -15,6 +15,10 @@
 namespace replan::geometry {
 
 namespace {
+
+// A bound on what a map file may hold: 64 MiB is a raw PBM of 2^29 pixels, 64 times the
+// largest MovingAI grid (1024 x 1024 cells of one byte), far beyond any map in use.
+constexpr std::size_t max_map_bytes = std::size_t{64} << 20;
 
 enum class MapFormat { text, pbm, movingai, unknown };
 
@@ -47,9 +51,19 @@ MapFormat format_by_extension(const std::filesystem::path& path) {
 
 Map read_map(const std::filesystem::path& path, const MapReadOptions& options) {
   const std::string source = path.string();
+  if (path.empty()) throw MapError(source, 0, "no map file named (an empty path)");
   std::ifstream file(path, std::ios::binary);
   if (!file) throw MapError(source, 0, "cannot open the file");
-  std::string content{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+  // Read in chunks up to the limit: an endless file (/dev/zero) stops there instead of
+  // exhausting memory.
+  std::string content;
+  std::array<char, 1 << 16> chunk{};
+  while (file.read(chunk.data(), chunk.size()) || file.gcount() > 0) {
+    content.append(chunk.data(), static_cast<std::size_t>(file.gcount()));
+    if (content.size() > max_map_bytes) {
+      throw MapError(source, 0, "larger than " + std::to_string(max_map_bytes >> 20) + " MiB: not a map replan reads");
+    }
+  }
   if (file.bad()) throw MapError(source, 0, "cannot read the file");
 
   MapFormat format = format_by_content(content);

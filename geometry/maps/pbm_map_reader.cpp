@@ -7,6 +7,7 @@
 #include <iterator>
 #include <string_view>
 
+#include "geometry/base/number_text.h"
 #include "geometry/maps/grid_to_boxes.h"
 #include "geometry/maps/map_error.h"
 
@@ -45,6 +46,10 @@ class PbmParser {
     }
     Map map;
     map.bounds = {{0, 0}, {static_cast<double>(width) * options.scale, static_cast<double>(height) * options.scale}};
+    if (!std::isfinite(map.bounds.max.x) || !std::isfinite(map.bounds.max.y)) {
+      fail(0, std::to_string(width) + " x " + std::to_string(height) + " pixels at scale " +
+                  number_text(options.scale) + " give a map without finite bounds");
+    }
     for (const Box& box : grid_to_boxes(grid, options.scale)) {
       map.obstacles.push_back({static_cast<ObstacleId>(map.obstacles.size()), box, ObstacleKind::static_obstacle});
     }

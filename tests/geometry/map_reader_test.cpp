@@ -429,3 +429,21 @@ TEST_CASE("every bundled map loads and has obstacles", "[map_reader]") {
   }
   CHECK(map_count >= 1);
 }
+
+TEST_CASE("a PBM scale that makes the bounds infinite is refused", "[map_reader]") {
+  // 200 pixels of 1e306 units: 2e308 is beyond the largest double.
+  std::istringstream in("P1\n200 1\n" + std::string(200, '0') + "\n");
+  check_map_error(
+      [&] {
+        replan::geometry::parse_pbm_map(in, "inline.pbm", {1e306, 0});
+      },
+      0, "200 x 1 pixels at scale 1e+306 give a map without finite bounds");
+}
+
+TEST_CASE("an endless map file is refused once it passes the size limit", "[map_reader]") {
+  check_map_error([] { replan::geometry::read_map("/dev/zero"); }, 0, "larger than 64 MiB: not a map replan reads");
+}
+
+TEST_CASE("an empty map path is refused by name", "[map_reader]") {
+  check_map_error([] { replan::geometry::read_map(""); }, 0, "no map file named (an empty path)");
+}

@@ -2,7 +2,9 @@
 // exact rational oracle (a different algorithm: slab clipping, not concave maxima).
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <limits>
 #include <random>
+#include <stdexcept>
 
 #include "geometry/collision/map_collision_checker.h"
 #include "geometry/collision/penetration.h"
@@ -120,4 +122,13 @@ TEST_CASE("on the thesis maps, what collides agrees with the certified checker",
     // Integer maps inflate exactly, so the certified checker is exact here too.
     REQUIRE(penetration.penetrations(segment).empty() == checker.is_free(segment));
   }
+}
+
+TEST_CASE("penetration refuses coordinates a rational cannot hold", "[penetration]") {
+  replan::geometry::Map map;
+  map.bounds = {{0, 0}, {std::numeric_limits<double>::infinity(), 10}};
+  CHECK_THROWS_AS(replan::geometry::PenetrationChecker(map), std::invalid_argument);
+  map.bounds = {{0, 0}, {10, 10}};
+  const replan::geometry::PenetrationChecker checker(map);
+  CHECK_THROWS_AS(checker.penetrations({{1, 1}, {std::numeric_limits<double>::infinity(), 1}}), std::invalid_argument);
 }
