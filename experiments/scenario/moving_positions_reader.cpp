@@ -31,7 +31,7 @@ std::vector<MovingObstaclePosition> parse_moving_positions(std::istream& in, con
       numbers[i] = *parsed.value;
     }
     if (!(numbers[2] > 0)) throw ScenarioError(source, line, "half_size must be > 0, got " + words[2]);
-    positions.push_back({{numbers[0], numbers[1]}, numbers[2]});
+    positions.push_back({{numbers[0], numbers[1]}, numbers[2], line});
   }
   return positions;
 }

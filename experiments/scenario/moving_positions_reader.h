@@ -14,6 +14,7 @@ namespace replan::experiments {
 struct MovingObstaclePosition {
   geometry::Point centre;
   double half_size = 0;
+  std::size_t line = 0;  // in the file, for messages
 };
 
 // Throws ScenarioError naming `source` and the line of a bad one.

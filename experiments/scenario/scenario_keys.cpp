@@ -79,11 +79,19 @@ std::optional<std::string> path_text(const std::optional<fs::path>& path) {
 
 enum class Sign { non_negative, positive };
 
+// Bounds that keep a run finite in time and memory, each far beyond the thesis's settings
+// (6000 ticks, 50 obstacles, 100 runs, a 0.05 s tick).
+constexpr double max_wall_seconds_per_tick = 1e6;
+constexpr std::int64_t max_runs = 1'000'000;
+constexpr std::int64_t max_moving_count = 10'000;
+constexpr std::int64_t max_ticks = 10'000'000;
+constexpr std::int64_t max_turns_per_tick = 1000;
+
 template <typename Access>
 ScenarioKey number_key(std::string_view name, Sign sign, Access access, std::string_view meaning,
-                       std::string_view unset_example = {}) {
+                       std::string_view unset_example = {}, double at_most = std::numeric_limits<double>::infinity()) {
   return {name, meaning,
-          [sign, access](Scenario& scenario, const ScenarioValue& value, const fs::path&) -> Problem {
+          [sign, at_most, access](Scenario& scenario, const ScenarioValue& value, const fs::path&) -> Problem {
             const std::optional<double> number = as_number(value);
             if (!number) return "must be a number, got " + kind_of(value);
             const bool fits = sign == Sign::positive ? *number > 0 : *number >= 0;
@@ -91,6 +99,7 @@ ScenarioKey number_key(std::string_view name, Sign sign, Access access, std::str
               return std::string("must be a finite number ") + (sign == Sign::positive ? "> 0" : ">= 0") + ", got " +
                      to_toml(value);
             }
+            if (*number > at_most) return "must be at most " + format_double(at_most) + ", got " + to_toml(value);
             access(scenario) = *number;
             return std::nullopt;
           },
@@ -98,13 +107,15 @@ ScenarioKey number_key(std::string_view name, Sign sign, Access access, std::str
 }
 
 template <typename Access>
-ScenarioKey integer_key(std::string_view name, std::int64_t min, Access access, std::string_view meaning) {
+ScenarioKey integer_key(std::string_view name, std::int64_t min, Access access, std::string_view meaning,
+                        std::int64_t max = std::numeric_limits<std::int64_t>::max()) {
   return {name,
           meaning,
-          [min, access](Scenario& scenario, const ScenarioValue& value, const fs::path&) -> Problem {
+          [min, max, access](Scenario& scenario, const ScenarioValue& value, const fs::path&) -> Problem {
             const auto* integer = std::get_if<std::int64_t>(&value);
             if (!integer) return "must be an integer, got " + kind_of(value);
             if (*integer < min) return "must be an integer >= " + std::to_string(min) + ", got " + to_toml(value);
+            if (*integer > max) return "must be at most " + std::to_string(max) + ", got " + to_toml(value);
             using Field = std::remove_cvref_t<decltype(access(scenario))>;
             if (!std::in_range<Field>(*integer)) {
               return "must be at most " + std::to_string(std::numeric_limits<Field>::max()) + ", got " + to_toml(value);
@@ -218,13 +229,16 @@ std::vector<ScenarioKey> make_scenario_keys() {
           "in a 50 ms tick, and enough for the RRT-Connect variant to connect map 1 in a few ticks."),
       number_key(
           "wall_seconds_per_tick", Sign::positive, [](auto& s) -> auto& { return s.wall_seconds_per_tick; },
-          "Real seconds of planning per tick in wall-clock mode: the tick itself."),
+          "Real seconds of planning per tick in wall-clock mode: the tick itself. At most 10^6, far below where "
+          "std::chrono's nanosecond clock overflows (about 9.2e9 s).",
+          {}, max_wall_seconds_per_tick),
       number_key(
           "cutoff_seconds", Sign::positive, [](auto& s) -> auto& { return s.cutoff_seconds; },
           "A run that has not reached the goal after this many simulated seconds fails: the thesis's five minutes "
           "(section 4.3)."),
       integer_key(
-          "runs", 1, [](auto& s) -> auto& { return s.runs; }, "Runs per planner: 100, as in the thesis (section 4.3)."),
+          "runs", 1, [](auto& s) -> auto& { return s.runs; },
+          "Runs per planner: 100, as in the thesis (section 4.3); at most 10^6.", max_runs),
       integer_key(
           "seed", 0, [](auto& s) -> auto& { return s.seed; },
           "The seed of every random stream, which also depends on the run index, so any run can be repeated."),
@@ -235,7 +249,9 @@ std::vector<ScenarioKey> make_scenario_keys() {
           "time). All three give the same answers; only the cost differs."),
       integer_key(
           "moving.count", 0, [](auto& s) -> auto& { return s.moving.count; },
-          "Moving obstacles, in a dynamic environment only: the thesis's dynamic setting has 30 (section 4.1.1)."),
+          "Moving obstacles, in a dynamic environment only: the thesis's dynamic setting has 30 (section 4.1.1); at "
+          "most 10^4, each one a square moved and checked every tick.",
+          max_moving_count),
       number_key(
           "moving.half_size", Sign::positive, [](auto& s) -> auto& { return s.moving.half_size; },
           "Half the side of each moving square: 10 x 10, \"the same size of the robot\" (section 4.1.1)."),
@@ -307,6 +323,19 @@ std::optional<ScenarioConflict> find_conflict(const Scenario& scenario) {
     return ScenarioConflict{{"moving.min_speed_fraction", "moving.max_speed_fraction"},
                             "moving.min_speed_fraction " + format_double(moving.min_speed_fraction) +
                                 " exceeds moving.max_speed_fraction " + format_double(moving.max_speed_fraction)};
+  }
+  if (scenario.cutoff_seconds / scenario.tick_seconds > static_cast<double>(max_ticks)) {
+    return ScenarioConflict{{"cutoff_seconds", "tick_seconds"},
+                            "cutoff_seconds " + format_double(scenario.cutoff_seconds) + " at tick_seconds " +
+                                format_double(scenario.tick_seconds) + " is more than " + std::to_string(max_ticks) +
+                                " ticks a run"};
+  }
+  if (moving.count > 0 && scenario.tick_seconds / moving.mean_run_seconds > static_cast<double>(max_turns_per_tick)) {
+    return ScenarioConflict{{"moving.mean_run_seconds", "tick_seconds"},
+                            "moving.mean_run_seconds " + format_double(moving.mean_run_seconds) + " is under 1/" +
+                                std::to_string(max_turns_per_tick) + " of tick_seconds " +
+                                format_double(scenario.tick_seconds) +
+                                ": each obstacle would draw that many heading changes a tick"};
   }
   if (moving.count > 0 && scenario.environment != Environment::dynamic) {
     return ScenarioConflict{{"moving.count", "environment"},

@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 #include <algorithm>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -11,6 +12,7 @@
 #include <string_view>
 #include <utility>
 
+#include "experiments/scenario/scenario_checks.h"
 #include "experiments/scenario/scenario_error.h"
 #include "experiments/scenario/scenario_keys.h"
 
@@ -251,13 +253,23 @@ class ScenarioFileReader {
 
   // Blames the line where the conflict became visible: the last of its keys in the file.
   void check_conflicts(const Scenario& scenario) const {
-    const std::optional<ScenarioConflict> conflict = find_conflict(scenario);
-    if (!conflict) return;
+    if (const std::optional<ScenarioConflict> conflict = find_conflict(scenario)) {
+      fail(blamed_line(*conflict), conflict->problem);
+    }
+    const SanityReport sanity = check_scenario_sanity(scenario);
+    if (sanity.refusal) fail(blamed_line(*sanity.refusal), sanity.refusal->problem);
+    for (const ScenarioConflict& warning : sanity.warnings) {
+      std::cerr << "replan: warning: " << ScenarioError(file_.string(), blamed_line(warning), warning.problem).what()
+                << '\n';
+    }
+  }
+
+  std::size_t blamed_line(const ScenarioConflict& conflict) const {
     std::size_t line = 0;
-    for (const std::string_view key : conflict->keys) {
+    for (const std::string_view key : conflict.keys) {
       if (const auto set = lines_.find(key); set != lines_.end()) line = std::max(line, set->second);
     }
-    fail(line, conflict->problem);
+    return line;
   }
 
   const fs::path& file_;

@@ -8,6 +8,7 @@
 
 #include "experiments/scenario/moving_positions_reader.h"
 #include "experiments/scenario/scenario.h"
+#include "experiments/scenario/scenario_checks.h"
 #include "experiments/scenario/scenario_error.h"
 #include "experiments/scenario/scenario_keys.h"
 #include "experiments/scenario/scenario_reader.h"
@@ -321,4 +322,41 @@ TEST_CASE("moving positions: bad lines name their line", "[scenario]") {
   check_positions_error("1 2 5x\n", 1, "half_size: '5x' is not a number");
   check_positions_error("\n\n1 2 0\n", 3, "half_size must be > 0, got 0");
   check_positions_error("1 2 3 4\n", 1, "expected 3 numbers 'x y half_size', got 4 fields");
+}
+
+TEST_CASE("values that would make a run endless or unbounded are refused", "[scenario]") {
+  check_error("tiny_tick.toml", 3, "cutoff_seconds 300.0 at tick_seconds 1e-09 is more than 10000000 ticks a run");
+  check_error("tiny_mean_run.toml", 6,
+              "moving.mean_run_seconds 1e-300 is under 1/1000 of tick_seconds 0.05: each obstacle would draw that many "
+              "heading changes a tick");
+  check_error("many_moving.toml", 5, "moving.count must be at most 10000, got 10000000");
+  check_error("many_runs.toml", 3, "runs must be at most 1000000, got 2147483647");
+  check_error("huge_wall_tick.toml", 4, "wall_seconds_per_tick must be at most 1e+06, got 1e+10");
+}
+
+TEST_CASE("scenario sanity: refusals name the file and line", "[scenario][sanity]") {
+  check_error("dynamic_without_moving.toml", 3,
+              "environment is \"dynamic\" but moving.count is 0: set the number of moving obstacles, or use "
+              "environment = \"static\"");
+  const std::string map = normal(source_dir / "tests" / "data" / "maps" / "rect_outside.rmap").string();
+  check_error("rect_outside.toml", 2,
+              map + ": rectangle 0 from (18, 4) to (25, 6) reaches outside the map's bounds (0, 0) to (20, 10)");
+}
+
+TEST_CASE("scenario sanity: a walled-off goal is warned of, a reachable one is not", "[scenario][sanity]") {
+  const fs::path experiments = source_dir / "tests" / "data" / "experiments" / "scenarios";
+  const auto walled = replan::experiments::check_scenario_sanity(read_one(experiments / "tiny-walled-goal.toml"));
+  CHECK_FALSE(walled.refusal);
+  REQUIRE(walled.warnings.size() == 1);
+  CHECK(walled.warnings[0].problem.find("the goal (80, 20) cannot be reached from the start (5, 20)") !=
+        std::string::npos);
+  const auto open = replan::experiments::check_scenario_sanity(read_one(experiments / "tiny-corridor.toml"));
+  CHECK_FALSE(open.refusal);
+  CHECK(open.warnings.empty());
+  for (const char* name : {"static-map1.toml", "static-map2.toml", "dynamic-map1.toml", "unknown-map1.toml"}) {
+    CAPTURE(name);
+    const auto bundled_check = replan::experiments::check_scenario_sanity(read_one(bundled(name)));
+    CHECK_FALSE(bundled_check.refusal);
+    CHECK(bundled_check.warnings.empty());
+  }
 }
