@@ -7,6 +7,7 @@
 #include <string>
 
 #include "experiments/sim/true_world_checkers.h"
+#include "geometry/base/number_text.h"
 #include "geometry/exact/box_ops.h"
 
 namespace replan::experiments {
@@ -21,6 +22,11 @@ constexpr double lattice_step = 0.25;
 // Rejection sampling needs few draws on the thesis's maps (most of each map is free); this
 // bound only turns a map without room into an error instead of a hang.
 constexpr int max_draws_per_square = 1'000'000;
+
+// The search for a free centre stops this many lattice steps (64 units) away: a figure's
+// square is misplaced by at most its half-size (10 in the thesis's figures), and the
+// offsets to try grow with the square of this.
+constexpr int max_search_steps = 256;
 
 struct LatticeOffset {
   int dx = 0;
@@ -46,7 +52,8 @@ std::vector<LatticeOffset> offsets_nearest_first(int radius) {
 
 std::optional<Point> nearest_free_centre(const CollisionChecker& checker, const Square& square) {
   if (checker.is_free(square.centre, ObstacleScope::static_only)) return square.centre;
-  const int radius = static_cast<int>(std::floor(square.half_size / lattice_step));
+  // min before the conversion: a half-size of 1e9 steps is beyond int.
+  const int radius = static_cast<int>(std::min(std::floor(square.half_size / lattice_step), double{max_search_steps}));
   for (const LatticeOffset& offset : offsets_nearest_first(radius)) {
     const Point centre{square.centre.x + offset.dx * lattice_step, square.centre.y + offset.dy * lattice_step};
     if (checker.is_free(centre, ObstacleScope::static_only)) return centre;
@@ -75,14 +82,20 @@ std::vector<Square> complete_starts(const geometry::Map& world, std::vector<Squa
                                     const StartPlacement& placement, Random& random) {
   TrueWorldCheckers checkers(world);
   if (given.size() > placement.count) given.resize(placement.count);
+  const geometry::Box robot = footprint(placement.robot);
   for (std::size_t i = 0; i < given.size(); ++i) {
+    const std::string where = i < placement.given_origins.size() ? placement.given_origins[i] + ": " : "";
+    const std::string which = where + "moving obstacle " + std::to_string(i) + " at (" +
+                              number_text(given[i].centre.x) + ", " + number_text(given[i].centre.y) +
+                              ") with half-size " + number_text(given[i].half_size);
     const std::optional<Point> centre = nearest_free_centre(checkers.for_half_size(given[i].half_size), given[i]);
-    if (!centre) {
-      throw std::invalid_argument("moving obstacle " + std::to_string(i) + " at (" + std::to_string(given[i].centre.x) +
-                                  ", " + std::to_string(given[i].centre.y) +
-                                  ") lies inside an obstacle or outside the map");
-    }
+    if (!centre) throw std::invalid_argument(which + " lies inside an obstacle or outside the map");
     given[i].centre = *centre;
+    if (geometry::overlaps(footprint(given[i]), robot)) {
+      throw std::invalid_argument(which + " starts on the robot, which starts at (" +
+                                  number_text(placement.robot.centre.x) + ", " + number_text(placement.robot.centre.y) +
+                                  ")");
+    }
   }
   const CollisionChecker& drawn_checker = checkers.for_half_size(placement.half_size);
   while (given.size() < placement.count) given.push_back(random_free_square(drawn_checker, placement, random));

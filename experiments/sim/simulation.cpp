@@ -9,6 +9,7 @@
 #include "experiments/scenario/scenario_error.h"
 #include "experiments/sim/moving_obstacle_starts.h"
 #include "experiments/sim/tick_trace.h"
+#include "experiments/sim/wall_clock_overrun.h"
 #include "experiments/sim/world.h"
 #include "geometry/base/number_text.h"
 #include "geometry/collision/map_collision_checker.h"
@@ -51,12 +52,13 @@ geometry::Map load_true_map(const Scenario& scenario) {
 std::vector<Square> moving_starts(const Scenario& scenario, const geometry::Map& map, Random& random) {
   if (scenario.moving.count == 0) return {};
   std::vector<Square> given;
+  StartPlacement placement;
   if (scenario.moving.positions) {
     for (const auto& position : read_moving_positions(*scenario.moving.positions)) {
       given.push_back({position.centre, position.half_size});
+      placement.given_origins.push_back(scenario.moving.positions->string() + ":" + std::to_string(position.line));
     }
   }
-  StartPlacement placement;
   placement.count = static_cast<std::size_t>(scenario.moving.count);
   placement.half_size = scenario.moving.half_size;
   placement.robot = {*map.start, map.robot_half_size};
@@ -132,12 +134,15 @@ RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescript
       planning->plan(context, budget);
       record.planning_cpu_seconds += thread_cpu_seconds() - cpu_before;
       world.forget_changes();
+      bool plan_in_time = true;
       if (scenario.clock == ClockMode::wall_clock) {
-        const double overrun = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_before).count() /
-                               scenario.tick_seconds;
-        ticks_stalled_by_overrun = static_cast<std::uint64_t>(overrun);
+        const OverrunStall stall =
+            stall_after_planning(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_before).count(),
+                                 scenario.tick_seconds);
+        plan_in_time = stall.moves_this_tick;
+        ticks_stalled_by_overrun = stall.further_ticks;
       }
-      if (ticks_stalled_by_overrun == 0 && planning->may_advance()) {
+      if (plan_in_time && planning->may_advance()) {
         driven = planning->advance_robot(step);
         moved = driven.back() != world.robot();
       }

@@ -56,7 +56,7 @@ std::vector<Square> figure_positions(const std::string& name) {
 }
 
 StartPlacement thirty_squares(const Map& map) {
-  return {30, figure_half_size, {*map.start, map.robot_half_size}, 4 * figure_half_size};
+  return {30, figure_half_size, {*map.start, map.robot_half_size}, 4 * figure_half_size, {}};
 }
 
 double length(Point v) { return std::hypot(v.x, v.y); }
@@ -317,7 +317,7 @@ TEST_CASE("start completion keeps free given squares and draws free ones", "[mot
 
 TEST_CASE("start completion moves squares touching a wall off it, and refuses buried ones", "[motion][starts]") {
   const Map map = walled_room();
-  StartPlacement placement{3, 5, {{20, 20}, 5}, 0};
+  StartPlacement placement{3, 5, {{20, 20}, 5}, 0, {}};
   Random random(15);
   // Flush against the wall's left face, and against the map's bottom border.
   const std::vector<Square> starts = complete_starts(map, {{{55, 50}, 5}, {{30, 95}, 5}}, placement, random);
@@ -325,7 +325,8 @@ TEST_CASE("start completion moves squares touching a wall off it, and refuses bu
   CHECK(starts[0].centre == Point{54.75, 50});
   CHECK(starts[1].centre == Point{30, 94.75});
   placement.count = 1;
-  CHECK(complete_starts(map, {{{30, 30}, 5}, {{55, 50}, 5}}, placement, random).size() == 1);
+  // (40, 30): clear of the robot; (30, 30) would touch its corner (25, 25), a contact.
+  CHECK(complete_starts(map, {{{40, 30}, 5}, {{55, 50}, 5}}, placement, random).size() == 1);
   CHECK_THROWS_AS(complete_starts(map, {{{61, 50}, 5}}, placement, random), std::invalid_argument);
 }
 
