@@ -88,7 +88,9 @@ void write_summary_markdown(const Summary& summary, const ThesisReference* thesi
       << " resamples, fixed seed); S.R. w/o contact, the share that reached the goal without touching an "
          "obstacle; and a two-sided Wilcoxon signed-rank test of time to goal against "
       << summary.reference
-      << " on the n runs both reached the goal (normal approximation, zero differences dropped), p.\n";
+      << " on the n runs both reached the goal (zero differences dropped, mid-ranks for ties; p exact over all "
+         "sign patterns up to n = "
+      << wilcoxon_exact_max_n << ", from the normal approximation above), p.\n";
   std::string scenario;
   for (const PlannerSummary& planner : summary.planners) {
     if (planner.scenario == scenario) continue;

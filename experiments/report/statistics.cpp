@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <stdexcept>
 #include <vector>
@@ -10,6 +11,27 @@
 
 namespace replan::experiments {
 namespace {
+
+// Twice the smaller tail of the exact distribution of the doubled rank sum (mid-ranks times
+// two are whole numbers) over the 2^n equally likely sign patterns, counted by dynamic
+// programming over the ranks.
+double exact_two_sided_p(const std::vector<std::uint64_t>& doubled_ranks, std::uint64_t doubled_w_plus) {
+  const std::uint64_t total = std::accumulate(doubled_ranks.begin(), doubled_ranks.end(), std::uint64_t{0});
+  std::vector<std::uint64_t> patterns(total + 1, 0);  // patterns[s]: sign patterns whose positive ranks sum to s
+  patterns[0] = 1;
+  std::uint64_t reach = 0;
+  for (const std::uint64_t rank : doubled_ranks) {
+    reach += rank;
+    for (std::uint64_t sum = reach; sum >= rank; --sum) patterns[sum] += patterns[sum - rank];
+  }
+  std::uint64_t at_most = 0, at_least = 0;
+  for (std::uint64_t sum = 0; sum <= total; ++sum) {
+    if (sum <= doubled_w_plus) at_most += patterns[sum];
+    if (sum >= doubled_w_plus) at_least += patterns[sum];
+  }
+  const double all = std::ldexp(1.0, static_cast<int>(doubled_ranks.size()));
+  return std::min(1.0, 2 * static_cast<double>(std::min(at_most, at_least)) / all);
+}
 
 // The q-quantile of sorted values, interpolated linearly between order statistics
 // (Hyndman and Fan's type 7, the default of R and NumPy).
@@ -75,12 +97,18 @@ std::optional<WilcoxonResult> wilcoxon_signed_rank(std::span<const double> first
   std::ranges::sort(differences, {}, [](double d) { return std::abs(d); });
   // Ranks 1..n by absolute difference; a run of ties shares the mean of its ranks.
   double tie_correction = 0;
+  std::vector<std::uint64_t> doubled_ranks;
+  std::uint64_t doubled_w_plus = 0;
   for (std::size_t begin = 0; begin < differences.size();) {
     std::size_t end = begin + 1;
     while (end < differences.size() && std::abs(differences[end]) == std::abs(differences[begin])) ++end;
     const double shared_rank = static_cast<double>(begin + 1 + end) / 2;
     for (std::size_t i = begin; i < end; ++i) {
-      if (differences[i] > 0) result.w_plus += shared_rank;
+      doubled_ranks.push_back(begin + 1 + end);
+      if (differences[i] > 0) {
+        result.w_plus += shared_rank;
+        doubled_w_plus += begin + 1 + end;
+      }
     }
     const auto ties = static_cast<double>(end - begin);
     tie_correction += ties * ties * ties - ties;
@@ -90,7 +118,9 @@ std::optional<WilcoxonResult> wilcoxon_signed_rank(std::span<const double> first
   const double expected = n * (n + 1) / 4;
   const double variance = n * (n + 1) * (2 * n + 1) / 24 - tie_correction / 48;
   result.z = (result.w_plus - expected) / std::sqrt(variance);
-  result.p_two_sided = std::erfc(std::abs(result.z) / std::sqrt(2.0));
+  result.exact = differences.size() <= wilcoxon_exact_max_n;
+  result.p_two_sided =
+      result.exact ? exact_two_sided_p(doubled_ranks, doubled_w_plus) : std::erfc(std::abs(result.z) / std::sqrt(2.0));
   return result;
 }
 

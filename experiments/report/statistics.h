@@ -38,14 +38,23 @@ struct WilcoxonResult {
   std::size_t pairs = 0;    // pairs given
   std::size_t nonzero = 0;  // pairs with a nonzero difference: the test's n
   double w_plus = 0;        // sum of the ranks of the positive differences
-  double z = 0;             // > 0 when the first sample tends to be larger
+  double z = 0;             // > 0 when the first sample tends to be larger (normal approximation)
   double p_two_sided = 1;
+  bool exact = false;  // p from the exact distribution (n <= wilcoxon_exact_max_n), else from z
 };
 
-// The paired Wilcoxon signed-rank test of first[i] against second[i] (same length), with
-// the normal approximation: zero differences are dropped (Wilcoxon's method), tied
-// absolute differences share their mean rank and reduce the variance by
-// sum(t^3 - t) / 48, no continuity correction. nullopt when no difference is nonzero.
+// Up to this n the p-value is exact; 2^50 sign patterns are still counted exactly in a
+// uint64, and the normal approximation is within about 1e-3 of the exact p well before.
+inline constexpr std::size_t wilcoxon_exact_max_n = 50;
+
+// The paired Wilcoxon signed-rank test of first[i] against second[i] (same length). Zero
+// differences are dropped (Wilcoxon's method) and tied absolute differences share their
+// mean rank (mid-ranks). For n <= wilcoxon_exact_max_n nonzero differences, p is exact:
+// the permutation distribution of W+ over all 2^n sign patterns of those mid-ranks
+// (conditional on the ties, as in Hollander and Wolfe, and R's coin package), two-sided as
+// twice the smaller tail, at most 1. Above it, p is from z: the normal approximation whose
+// variance is reduced by sum(t^3 - t) / 48 for ties, no continuity correction. z is given
+// either way. nullopt when no difference is nonzero.
 std::optional<WilcoxonResult> wilcoxon_signed_rank(std::span<const double> first, std::span<const double> second);
 
 }  // namespace replan::experiments
