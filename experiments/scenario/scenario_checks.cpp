@@ -3,6 +3,7 @@
 #include <string>
 
 #include "experiments/scenario/free_space_connectivity.h"
+#include "geometry/base/file_error.h"
 #include "geometry/base/number_text.h"
 #include "geometry/maps/map_reader.h"
 
@@ -54,7 +55,13 @@ SanityReport check_scenario_sanity(const Scenario& scenario) {
   if (scenario.map.empty()) return {};
   geometry::MapReadOptions options;
   options.robot_half_size = scenario.robot_half_size;
-  return check_map(scenario, geometry::read_map(scenario.map, options));
+  geometry::Map map;
+  try {
+    map = geometry::read_map(scenario.map, options);
+  } catch (const FileError&) {
+    return {};  // a bad map is the run's to report, as a row with its error
+  }
+  return check_map(scenario, map);
 }
 
 }  // namespace replan::experiments

@@ -19,8 +19,8 @@ struct SanityReport {
   std::vector<ScenarioConflict> warnings;
 };
 
-// Reads the scenario's map (MapError on a bad one). A start or goal that is missing or in
-// collision is left to the run, which names it.
+// Reads the scenario's map. A map that does not read, or a start or goal that is missing
+// or in collision, is left to the run, which names it (a run's error is a row of runs.csv).
 SanityReport check_scenario_sanity(const Scenario& scenario);
 
 }  // namespace replan::experiments
