@@ -76,7 +76,9 @@ TEST_CASE("the summary's statistics of a small fixed runs.csv", "[report]") {
   CHECK(drrt.versus_reference->nonzero == 3);
   CHECK(drrt.versus_reference->w_plus == 5);
   CHECK(drrt.versus_reference->z == Approx(2 / std::sqrt(3.375)));
-  CHECK(drrt.versus_reference->p_two_sided == Approx(0.2763029173374835).epsilon(1e-9));  // python3
+  // Exact: of the 8 sign patterns of ranks {1, 2.5, 2.5}, W+ takes 0, 1, 2.5, 2.5, 3.5,
+  // 3.5, 5, 6; two reach 5, so p = 2 * 2 / 8.
+  CHECK(drrt.versus_reference->p_two_sided == 0.5);
 
   const PlannerSummary& tiny = cell(summary, "tiny", "rrt-connect");
   CHECK(*tiny.success_rate() == 0);
@@ -107,7 +109,7 @@ TEST_CASE("replan report writes summary.csv, summary.md and a LaTeX table per sc
   const std::string csv = contents(folder / "summary.csv");
   CHECK_THAT(csv, Catch::StartsWith("scenario,planner,runs,errors,success_rate,"));
   CHECK_THAT(csv, Catch::Contains("\ndynamic-map1,drrt-adv,6,1,83.33333333333333,"));
-  CHECK_THAT(csv, Catch::Contains(",multistage,4,1.0886621079036347,0.2763029173374835\n"));
+  CHECK_THAT(csv, Catch::Contains(",multistage,4,1.0886621079036347,0.5\n"));
   CHECK_THAT(csv, Catch::Contains("\ntiny,rrt-connect,3,0,0,501,41,,,,,,0,,,,\n"));
 
   const std::string markdown = contents(folder / "summary.md");
