@@ -17,6 +17,7 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Catch2 2.13 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 

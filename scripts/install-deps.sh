@@ -9,6 +9,7 @@ packages=(
   libboost-dev                       # CGAL's dependency
   libcli11-dev                       # the command line
   libtomlplusplus-dev                # scenario files
+  nlohmann-json3-dev                 # JSON output (a run's record)
   catch2                             # unit tests
   libbenchmark-dev                   # benchmarks
   libompl-dev ompl-demos             # OMPL's planners to compare with; its benchmark statistics script

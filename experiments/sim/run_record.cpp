@@ -9,17 +9,6 @@ std::string optional_number(const std::optional<double>& value) { return value ?
 
 std::string boolean(bool value) { return value ? "true" : "false"; }
 
-bool is_text_column(std::size_t column) { return column < 2; }
-
-std::string json_string(const std::string& text) {
-  std::string quoted = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') quoted += '\\';
-    quoted += c;
-  }
-  return quoted + '"';
-}
-
 }  // namespace
 
 const std::vector<std::string>& run_record_columns() {
@@ -61,22 +50,6 @@ std::vector<std::string> run_record_values(const RunRecord& record) {
           optional_number(record.first_contact_time),
           optional_number(record.min_clearance),
           std::to_string(record.ticks)};
-}
-
-void write_json(const RunRecord& record, std::ostream& out) {
-  const auto& columns = run_record_columns();
-  const auto values = run_record_values(record);
-  out << '{';
-  for (std::size_t i = 0; i < columns.size(); ++i) {
-    if (i > 0) out << ", ";
-    out << json_string(columns[i]) << ": ";
-    if (is_text_column(i)) {
-      out << json_string(values[i]);
-    } else {
-      out << (values[i].empty() ? "null" : values[i]);
-    }
-  }
-  out << "}\n";
 }
 
 }  // namespace replan::experiments

@@ -33,6 +33,5 @@ struct RunRecord {
 // Column names, in order, and the values as text (empty for unmeasured).
 const std::vector<std::string>& run_record_columns();
 std::vector<std::string> run_record_values(const RunRecord& record);
-void write_json(const RunRecord& record, std::ostream& out);
 
 }  // namespace replan::experiments
