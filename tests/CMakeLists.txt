@@ -8,7 +8,7 @@ endif()
 add_executable(replan_tests main.cpp ${test_sources} ${support_sources})
 target_include_directories(replan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(replan_tests PRIVATE replan_experiments
-                                           CGAL::CGAL PkgConfig::GMPXX Catch2::Catch2)
+                                           CGAL::CGAL PkgConfig::GMPXX Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_compile_definitions(replan_tests PRIVATE REPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(REPLAN_SANITIZE)
   target_compile_definitions(replan_tests PRIVATE REPLAN_SANITIZED_TESTS)
@@ -53,7 +53,7 @@ add_test(NAME cli_list_planners COMMAND replan list-planners)
 set_tests_properties(cli_list_planners PROPERTIES PASS_REGULAR_EXPRESSION "rrt-connect")
 add_test(NAME cli_run_prints_a_record COMMAND replan run data/scenarios/static-map1.toml --planner rrt-connect
          --run 1 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli_run_prints_a_record PROPERTIES PASS_REGULAR_EXPRESSION "\"success\": true")
+set_tests_properties(cli_run_prints_a_record PROPERTIES PASS_REGULAR_EXPRESSION "\"success\":true")
 add_cli_failure(verify_bad_line "bad-line.path:3: expected a waypoint"
                 verify --map data/maps/office.rmap --path tests/data/paths/bad-line.path)
 add_cli_failure(verify_nan "nan.path:2: " verify --map data/maps/office.rmap --path tests/data/paths/nan.path)
@@ -65,6 +65,61 @@ set_tests_properties(cli_verify_collision_fails PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli_verify_free_path COMMAND replan verify --map data/maps/office.rmap --path tests/data/paths/free.path
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_verify_free_path PROPERTIES PASS_REGULAR_EXPRESSION "^free: all 2 segments")
+
+# Untrusted numbers and files: refused with a message (issue 17, defects 1-11).
+add_cli_failure(verify_infinite_pbm_scale "--pbm-scale: '1e306' is outside"
+                verify --map data/maps/office.pbm --path tests/data/paths/free.path --pbm-scale 1e306)
+add_cli_failure(collide_infinite_pbm_scale "--pbm-scale: '1e306' is outside"
+                collide --map data/maps/office.pbm --segments tests/data/paths/free-query.txt --pbm-scale 1e306)
+add_cli_failure(collide_unreadable_segments "/proc/self/mem:1: cannot be read"
+                collide --map data/maps/office.rmap --segments /proc/self/mem)
+add_cli_failure(verify_unreadable_path "/proc/self/mem: cannot be read"
+                verify --map data/maps/office.rmap --path /proc/self/mem)
+add_cli_failure(experiment_nan_run_timeout "--run-timeout: 'nan' is not finite"
+                experiment tests/data/experiments/tiny.toml --out ${CMAKE_CURRENT_BINARY_DIR}/refused --run-timeout nan)
+add_cli_failure(bench_nan_timeout "--timeout: 'nan' is not finite"
+                bench data/scenarios/static-map1.toml --timeout nan)
+add_cli_failure(bench_huge_timeout "--timeout: '1e10' is outside"
+                bench data/scenarios/static-map1.toml --timeout 1e10)
+add_cli_failure(run_trace_full_disk "/dev/full: cannot be written"
+                run data/scenarios/static-map1.toml --planner rrt-connect --trace /dev/full)
+add_cli_failure(run_svg_full_disk "/dev/full: cannot be written"
+                run data/scenarios/static-map1.toml --planner rrt-connect --svg /dev/full)
+add_cli_failure(run_positions_in_wall "positions_in_wall.moving.txt:3: moving obstacle 1 at \\(5, 3\\)"
+                run tests/data/scenarios/positions_in_wall.toml --planner rrt-connect)
+add_cli_failure(run_positions_on_robot "positions_on_robot.moving.txt:2: moving obstacle 0 .* starts on the robot"
+                run tests/data/scenarios/positions_on_robot.toml --planner rrt-connect)
+add_cli_failure(run_positions_huge "positions_huge.moving.txt:2: moving obstacle 0 .* lies inside an obstacle"
+                run tests/data/scenarios/positions_huge.toml --planner rrt-connect)
+add_cli_failure(run_index_out_of_range "--run: '-1' is outside \\[0, 2147483647\\]"
+                run data/scenarios/static-map1.toml --planner rrt-connect --run -1)
+add_cli_failure(collide_endless_map "/dev/zero: larger than 64 MiB"
+                collide --map /dev/zero --segments tests/data/paths/free-query.txt)
+
+# Exit codes, a contract (README.md, "Exit codes"): 0 success, 1 a collision found, 2 bad
+# usage or input.
+function(add_cli_exit name status expected_output)
+  add_test(NAME cli_exit_${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/expect_exit.sh ${status}
+                                         "${expected_output}" $<TARGET_FILE:replan> ${ARGN}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+add_cli_exit(verify_free 0 "^free: all 2 segments" verify --map data/maps/office.rmap --path tests/data/paths/free.path)
+add_cli_exit(verify_collision 1 "in collision: "
+             verify --map data/maps/office.rmap --path tests/data/paths/through-wall.path)
+add_cli_exit(verify_bad_input 2 "bad-line.path:3: "
+             verify --map data/maps/office.rmap --path tests/data/paths/bad-line.path)
+add_cli_exit(collide_free 0 "^free$" collide --map data/maps/office.rmap --segments tests/data/paths/free-query.txt)
+add_cli_exit(collide_blocked 1 "blocked" collide --map data/maps/office.rmap --segments data/queries/office-demo.txt)
+add_cli_exit(collide_bad_map 2 "truncated.rmap:[0-9]+: "
+             collide --map tests/data/maps/truncated.rmap --segments data/queries/office-demo.txt)
+add_cli_exit(unknown_option 2 "--colour" list-planners --colour)
+add_cli_exit(missing_option 2 "--map is required" verify --path tests/data/paths/free.path)
+add_cli_exit(bad_number 2 "--run" run data/scenarios/static-map1.toml --planner rrt-connect --run x)
+add_cli_exit(missing_file 2 "nowhere.toml" run nowhere.toml --planner rrt-connect)
+add_cli_exit(unknown_subcommand 2 "no command named 'frobnicate'" frobnicate)
+add_cli_exit(no_subcommand 2 "subcommand")
+add_cli_exit(help 0 "Subcommands:" --help)
+add_cli_exit(version 0 "^replan " --version)
 if(OMPL_FOUND)
   add_cli_failure(ompl_unknown_planner "no OMPL planner named 'ompl:RRTMagic'"
                   run data/scenarios/static-map1.toml --planner ompl:RRTMagic)

@@ -45,19 +45,28 @@ void print_answer(const std::optional<Contact>& contact, std::ostream& output) {
 
 }  // namespace
 
-void run_collide(const CollideOptions& options, std::istream& input, const std::string& input_name,
-                 std::ostream& output) {
+std::size_t run_collide(const CollideOptions& options, std::istream& input, const std::string& input_name,
+                        std::ostream& output) {
   const geometry::Map map = geometry::read_map(options.map, {options.robot_half_size, options.pbm_scale});
   const CollisionChecker checker = geometry::make_collision_checker(map, geometry::HiddenObstacles::included);
   std::string line;
-  for (std::size_t line_number = 1; std::getline(input, line); ++line_number) {
+  std::size_t blocked = 0;
+  std::size_t line_number = 1;
+  for (; std::getline(input, line); ++line_number) {
     const auto numbers = parse_numbers(line, input_name + ":" + std::to_string(line_number));
     if (numbers.empty()) continue;
     // A point is the zero-length segment at it: the same exact test answers both.
     const geometry::Point source{numbers[0], numbers[1]};
     const geometry::Point target = numbers.size() == 4 ? geometry::Point{numbers[2], numbers[3]} : source;
-    print_answer(checker.first_contact({source, target}), output);
+    const std::optional<Contact> contact = checker.first_contact({source, target});
+    if (contact) ++blocked;
+    print_answer(contact, output);
   }
+  // getline stops both at the end and on a read error (a directory, an I/O error).
+  if (input.bad() || !input.eof()) {
+    throw std::runtime_error(input_name + ":" + std::to_string(line_number) + ": cannot be read");
+  }
+  return blocked;
 }
 
 }  // namespace replan::experiments

@@ -17,8 +17,9 @@ struct CollideOptions {
 
 // Each input line is `x1 y1 x2 y2` (a segment) or `x y` (a point); '#' starts a comment.
 // Each answer is `free`, `blocked <obstacle id>` or `blocked boundary`, naming what the
-// motion meets first. Throws std::runtime_error naming `input_name` and the line on bad input.
-void run_collide(const CollideOptions& options, std::istream& input, const std::string& input_name,
-                 std::ostream& output);
+// motion meets first. Returns how many queries were blocked. Throws std::runtime_error naming
+// `input_name` and the line on bad input, or a read error of `input`.
+std::size_t run_collide(const CollideOptions& options, std::istream& input, const std::string& input_name,
+                        std::ostream& output);
 
 }  // namespace replan::experiments

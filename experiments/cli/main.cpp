@@ -1,8 +1,12 @@
 // The `replan` command-line tool: one subcommand per job, each in its own file.
 #include <unistd.h>
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <optional>
+#include <stdexcept>
 
 #include "experiments/cli/bench_command.h"
 #include "experiments/cli/collide_command.h"
@@ -14,12 +18,59 @@
 #include "experiments/report/report.h"
 #include "experiments/report/reproduction.h"
 #include "experiments/runner/experiment.h"
+#include "experiments/runner/experiment_manifest.h"
 #include "experiments/runner/merge.h"
 #include "experiments/scenario/scenario_keys.h"
+#include "geometry/base/number_text.h"
+#include "geometry/base/parse_decimal.h"
 
 namespace {
 
-void add_collide(CLI::App& app, replan::experiments::CollideOptions& options, std::string& segments_file) {
+// The exit codes, a contract with scripts (README.md, "Exit codes").
+constexpr int exit_success = 0;
+constexpr int exit_negative_finding = 1;  // collide or verify found a collision
+constexpr int exit_bad_input = 2;         // bad usage, a bad or unreadable input, an unwritable output
+
+// Lengths above this are refused: a map scaled beyond it has no finite extent to speak of.
+constexpr double max_length = 1e12;
+
+// CLI11's Range and PositiveNumber let NaN through (every comparison with it is false) and
+// print their bounds with 309 digits; this one refuses NaN and infinities in plain words.
+CLI::Validator finite_range(double min, double max, bool min_included = true) {
+  const std::string bounds =
+      std::string(min_included ? "[" : "(") + replan::number_text(min) + ", " + replan::number_text(max) + "]";
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        const replan::ParsedDecimal parsed = replan::parse_finite_decimal(text);
+        if (!parsed.value) return parsed.problem;
+        const double value = *parsed.value;
+        if (value > max || value < min || (!min_included && value == min)) {
+          return "'" + text + "' is outside " + bounds;
+        }
+        return {};
+      },
+      "FINITE in " + bounds);
+}
+
+// Jobs and seeds beyond this are a typing error, not a plan.
+constexpr long long max_count = 1'000'000;
+
+// A whole number in [min, max], named plainly (CLI11's PositiveNumber prints DBL_MAX in full).
+CLI::Validator whole_range(long long min, long long max) {
+  const std::string bounds = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        long long value = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (error != std::errc() || end != text.data() + text.size()) return "'" + text + "' is not a whole number";
+        if (value < min || value > max) return "'" + text + "' is outside " + bounds;
+        return {};
+      },
+      "WHOLE in " + bounds);
+}
+
+void add_collide(CLI::App& app, replan::experiments::CollideOptions& options, std::string& segments_file,
+                 bool& collision_found) {
   CLI::App* collide = app.add_subcommand("collide", "Answer collision queries against a map, one per line");
   collide->add_option("--map", options.map, "Map file: replan text map (.rmap), PBM or MovingAI .map")
       ->required()
@@ -28,17 +79,21 @@ void add_collide(CLI::App& app, replan::experiments::CollideOptions& options, st
       ->add_option("--robot-half-size", options.robot_half_size,
                    "Half-size of the square robot (overrides the map's; PBM "
                    "and MovingAI default to 0)")
-      ->check(CLI::NonNegativeNumber);
-  collide->add_option("--pbm-scale", options.pbm_scale, "Map units per PBM pixel")->check(CLI::PositiveNumber);
+      ->check(finite_range(0, max_length));
+  collide->add_option("--pbm-scale", options.pbm_scale, "Map units per PBM pixel")
+      ->check(finite_range(0, max_length, false));
   collide->add_option("--segments", segments_file, "Read queries from this file instead of standard input")
       ->check(CLI::ExistingFile);
-  collide->callback([&options, &segments_file] {
+  collide->callback([&options, &segments_file, &collision_found] {
+    std::size_t blocked = 0;
     if (segments_file.empty()) {
-      replan::experiments::run_collide(options, std::cin, "<stdin>", std::cout);
+      blocked = replan::experiments::run_collide(options, std::cin, "<stdin>", std::cout);
     } else {
       std::ifstream input(segments_file);
-      replan::experiments::run_collide(options, input, segments_file, std::cout);
+      if (!input) throw std::runtime_error(segments_file + ": cannot be opened");
+      blocked = replan::experiments::run_collide(options, input, segments_file, std::cout);
     }
+    collision_found = blocked > 0;
   });
 }
 
@@ -47,7 +102,7 @@ void add_run(CLI::App& app, replan::experiments::RunCommandOptions& options) {
   run->add_option("scenario", options.scenario, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
   run->add_option("--planner", options.planner, "Planner name (see list-planners)")->required();
   run->add_option("--run", options.run, "Run index: with the scenario's seed it fixes every random choice")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_range(0, std::numeric_limits<int>::max()));
   run->add_option("--variant", options.variant, "Which scenario of a sweep file, by name");
   run->add_option("--trace", options.trace, "Write every tick as CSV to this file");
   run->add_option("--svg", options.svg, "Draw the run as SVG to this file");
@@ -65,7 +120,7 @@ void add_run_guards(CLI::App& command, replan::experiments::RunGuards& guards) {
       .add_option("--run-timeout", guards.timeout_seconds,
                   "Wall-clock seconds after which a run is killed and recorded as a timeout (0: none)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(finite_range(0, 1e6));
   command
       .add_option("--run-memory", guards.memory_mib,
                   "Address space of a run in MiB; beyond it the run is an out-of-memory error (0: none)")
@@ -79,7 +134,7 @@ void add_experiment(CLI::App& app, replan::experiments::ExperimentOptions& optio
   experiment->add_option("files", options.files, "Experiment files (TOML)")->required()->check(CLI::ExistingFile);
   experiment->add_option("--out", options.out, "Output folder: runs.csv and manifest.toml")->required();
   experiment->add_option("--jobs", options.jobs, "Runs at a time (default: one per hardware thread)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_range(1, max_count));
   add_run_guards(*experiment, options.guards);
   experiment->add_option("--shard", options.shard, "Run only part K of N of the runs (K/N, from 1/N to N/N)");
   experiment->add_flag_callback(
@@ -147,7 +202,7 @@ void add_reproduce(CLI::App& app, replan::experiments::ReproduceOptions& options
   reproduce->add_flag("--quick", options.quick, "10 runs per planner and setting instead of the thesis's 100");
   reproduce->add_option("--out", options.out, "Output folder (default: results/quick or results/full)");
   reproduce->add_option("--jobs", options.jobs, "Runs at a time (default: one per hardware thread)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_range(1, max_count));
   reproduce->add_option("--experiments", options.experiments, "Run these experiment files instead of the thesis's")
       ->check(CLI::ExistingFile);
   add_run_guards(*reproduce, options.guards);
@@ -158,7 +213,7 @@ void add_reproduce(CLI::App& app, replan::experiments::ReproduceOptions& options
   reproduce->callback([&options] { replan::experiments::reproduce(options, std::cout, std::cerr, progress_style()); });
 }
 
-void add_verify(CLI::App& app, replan::experiments::VerifyOptions& options) {
+void add_verify(CLI::App& app, replan::experiments::VerifyOptions& options, bool& collision_found) {
   CLI::App* verify = app.add_subcommand(
       "verify", "Re-check a path exactly: every segment in collision, the obstacle and the penetration depth");
   verify->add_option("--map", options.map, "Map file: replan text map (.rmap), PBM or MovingAI .map")
@@ -169,11 +224,11 @@ void add_verify(CLI::App& app, replan::experiments::VerifyOptions& options) {
       ->check(CLI::ExistingFile);
   verify
       ->add_option("--robot-half-size", options.robot_half_size, "Half-size of the square robot (overrides the map's)")
-      ->check(CLI::NonNegativeNumber);
-  verify->add_option("--pbm-scale", options.pbm_scale, "Map units per PBM pixel")->check(CLI::PositiveNumber);
-  verify->callback([&options] {
-    if (replan::experiments::run_verify(options, std::cout) > 0) throw CLI::RuntimeError(1);
-  });
+      ->check(finite_range(0, max_length));
+  verify->add_option("--pbm-scale", options.pbm_scale, "Map units per PBM pixel")
+      ->check(finite_range(0, max_length, false));
+  verify->callback(
+      [&options, &collision_found] { collision_found = replan::experiments::run_verify(options, std::cout) > 0; });
 }
 
 void add_bench(CLI::App& app, replan::experiments::BenchOptions& options) {
@@ -186,10 +241,11 @@ void add_bench(CLI::App& app, replan::experiments::BenchOptions& options) {
       ->capture_default_str();
   bench->add_option("--seeds", options.seeds, "Runs per problem and planner")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(whole_range(1, max_count));
+  // Far below where std::chrono's nanosecond clock overflows (about 9.2e9 s).
   bench->add_option("--timeout", options.timeout_seconds, "Seconds a run may take before it counts as unsolved")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_range(0, 1e6, false));
   bench->add_option("--runs", options.runs, "Write one CSV row per run to this file");
   bench->callback([&options] { replan::experiments::run_bench(options, std::cout); });
 }
@@ -213,6 +269,17 @@ void add_listings(CLI::App& app) {
   });
 }
 
+// CLI11 answers an unknown subcommand with "A subcommand is required" or a list of
+// unexpected arguments; this names it.
+std::optional<std::string> unknown_subcommand(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return std::nullopt;
+  const std::string name = argv[1];
+  for (const CLI::App* subcommand : app.get_subcommands({})) {
+    if (subcommand->get_name() == name) return std::nullopt;
+  }
+  return name;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -221,9 +288,11 @@ int main(int argc, char** argv) {
       "replan: on-line path planning among moving, appearing and "
       "unknown obstacles"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "replan " + replan::experiments::program_version());
+  bool collision_found = false;
   replan::experiments::CollideOptions collide_options;
   std::string segments_file;
-  add_collide(app, collide_options, segments_file);
+  add_collide(app, collide_options, segments_file, collision_found);
   replan::experiments::RunCommandOptions run_options;
   add_run(app, run_options);
   replan::experiments::ExperimentOptions experiment_options;
@@ -240,19 +309,24 @@ int main(int argc, char** argv) {
   replan::experiments::ReproduceOptions reproduce_options;
   add_reproduce(app, reproduce_options);
   replan::experiments::VerifyOptions verify_options;
-  add_verify(app, verify_options);
+  add_verify(app, verify_options, collision_found);
   replan::experiments::BenchOptions bench_options;
   add_bench(app, bench_options);
   std::filesystem::path export_folder, export_out;
   add_export_ompl(app, export_folder, export_out);
   add_listings(app);
+  if (const auto name = unknown_subcommand(app, argc, argv)) {
+    std::cerr << "replan: error: no command named '" << *name << "' (replan --help lists the commands)\n";
+    return exit_bad_input;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
-    return app.exit(error);
+    // --help and --version are successes; every other parse error is bad usage.
+    return app.exit(error) == 0 ? exit_success : exit_bad_input;
   } catch (const std::exception& error) {
     std::cerr << "replan: error: " << error.what() << '\n';
-    return 1;
+    return exit_bad_input;
   }
-  return 0;
+  return collision_found ? exit_negative_finding : exit_success;
 }

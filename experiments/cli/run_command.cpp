@@ -6,6 +6,7 @@
 #include "experiments/scenario/planner_parameters.h"
 #include "experiments/scenario/scenario_error.h"
 #include "experiments/scenario/scenario_reader.h"
+#include "experiments/sim/run_record_json.h"
 #include "experiments/sim/simulation.h"
 #include "experiments/sim/svg_writer.h"
 
@@ -35,6 +36,12 @@ std::ofstream open_output(const std::filesystem::path& path) {
   return out;
 }
 
+// Closing flushes what is buffered, so a full disk shows only then.
+void close_output(std::ofstream& out, const std::filesystem::path& path) {
+  out.close();
+  if (!out) throw std::runtime_error(path.string() + ": cannot be written (disk full or an I/O error)");
+}
+
 }  // namespace
 
 void run_run(const RunCommandOptions& options, std::ostream& out) {
@@ -59,9 +66,11 @@ void run_run(const RunCommandOptions& options, std::ostream& out) {
     outputs.map = &map;
   }
   const RunRecord record = simulate_run(scenario, *planner, options.run, outputs);
+  if (trace) close_output(*trace, *options.trace);
   if (options.svg) {
     std::ofstream svg = open_output(*options.svg);
     write_svg(picture, svg);
+    close_output(svg, *options.svg);
   }
   write_json(record, out);
 }

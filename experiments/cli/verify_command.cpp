@@ -35,6 +35,8 @@ std::vector<geometry::Point> read_path_file(const std::filesystem::path& file) {
     }
     waypoints.push_back({numbers[0], numbers[1]});
   }
+  // getline stops both at the end and on a read error (a directory, an I/O error).
+  if (in.bad() || !in.eof()) throw std::runtime_error(file.string() + ": cannot be read");
   if (waypoints.size() < 2) {
     throw std::runtime_error(file.string() + ": a path needs at least two waypoints, this one has " +
                              std::to_string(waypoints.size()));

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <fstream>
 #include <sstream>
@@ -126,7 +127,8 @@ class ManifestParser {
     const toml::node* node = table.get(key);
     if (!node) return 0;
     const std::optional<double> value = node->value<double>();
-    if (!value || !(*value >= 0)) fail(std::string(key) + " is not a number of seconds");
+    if (!value || !(*value >= 0) || !std::isfinite(*value))
+      fail(std::string(key) + " is not a finite number of seconds");
     return *value;
   }
 
@@ -296,11 +298,13 @@ ScenarioSettings scenario_settings(const Scenario& scenario,
   return settings;
 }
 
+std::string program_version() { return REPLAN_PROGRAM_VERSION; }
+
 ManifestInvocation start_invocation(std::string command) {
   ManifestInvocation invocation;
   invocation.command = std::move(command);
   invocation.started = utc_now();
-  invocation.version = REPLAN_PROGRAM_VERSION;
+  invocation.version = program_version();
   invocation.compiler = compiler();
   invocation.machine = machine();
   return invocation;
