@@ -93,7 +93,6 @@ bool free_space_connects(const geometry::Map& map, Point from, Point to) {
   }
   const std::size_t start = y_axis.piece_of(from.y) * width + x_axis.piece_of(from.x);
   const std::size_t goal = y_axis.piece_of(to.y) * width + x_axis.piece_of(to.x);
-  if (state[start] != 0 || state[goal] != 0) return false;
   // A free vertex has all four edges around it free (a closed rectangle holding an edge
   // holds its ends), so joining neighbours along the axes loses no connection.
   std::vector<std::size_t> frontier{start};
