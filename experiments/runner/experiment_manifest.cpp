@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "experiments/program_version.h"
+#include "experiments/runner/input_fingerprint.h"
 #include "experiments/scenario/planner_parameters.h"
 #include "experiments/scenario/scenario_keys.h"
 #include "geometry/base/number_text.h"
@@ -288,6 +289,11 @@ ScenarioSettings scenario_settings(const Scenario& scenario,
   ScenarioSettings settings;
   for (const ScenarioKey& key : scenario_keys()) {
     if (const std::optional<std::string> text = key.value_text(scenario)) settings.keys[std::string(key.name)] = *text;
+  }
+  // The files' contents beside their names: an edited map is another scenario.
+  if (!scenario.map.empty()) settings.keys["content.map"] = to_toml(ScenarioValue(input_fingerprint(scenario.map)));
+  if (scenario.moving.positions) {
+    settings.keys["content.moving.positions"] = to_toml(ScenarioValue(input_fingerprint(*scenario.moving.positions)));
   }
   for (const planners::PlannerDescription* planner : planners) {
     auto& parameters = settings.planners[planner->name];

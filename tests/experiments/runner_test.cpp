@@ -260,3 +260,24 @@ TEST_CASE("CSV fields with commas and quotes read back; line breaks become space
   CHECK_FALSE(split_csv_line("\"unclosed"));
   CHECK_FALSE(split_csv_line("\"closed\"text"));
 }
+
+TEST_CASE("a folder's runs are not resumed after an input file was edited", "[runner][provenance]") {
+  const fs::path inputs = fresh_folder("edited-inputs");
+  const fs::path out = inputs / "out";
+  fs::create_directories(inputs);
+  fs::copy_file(fs::path(REPLAN_SOURCE_DIR) / "tests/data/worlds/corridor.rmap", inputs / "corridor.rmap");
+  std::ofstream(inputs / "corridor.toml") << "map = \"corridor.rmap\"\ncutoff_seconds = 5\n";
+  std::ofstream(inputs / "experiment.toml")
+      << "scenarios = [\"corridor.toml\"]\nplanners = [\"rrt-connect\"]\nruns = 1\n";
+  ExperimentOptions options;
+  options.files = {inputs / "experiment.toml"};
+  options.out = out;
+  options.jobs = 1;
+  std::ostringstream log;
+  run_experiment(options, log, ProgressLine::Style::log_lines);
+  // The same inputs resume; one byte more in the map does not.
+  CHECK_NOTHROW(run_experiment(options, log, ProgressLine::Style::log_lines));
+  std::ofstream(inputs / "corridor.rmap", std::ios::app) << "# edited\n";
+  CHECK_THROWS_WITH(run_experiment(options, log, ProgressLine::Style::log_lines),
+                    Catch::Contains("scenario 'corridor'") && Catch::Contains("content.map was \"fnv1a64:"));
+}
