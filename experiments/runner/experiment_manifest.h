@@ -68,7 +68,7 @@ ScenarioSettings scenario_settings(const Scenario& scenario,
 // An invocation of this program starting now, with its version, compiler and machine.
 ManifestInvocation start_invocation(std::string command);
 std::string utc_now();
-// `git describe --always --dirty` of the source when the build was configured.
+// `git describe --always --dirty` of the source when the program was last built.
 std::string program_version();
 
 // nullopt if the folder holds no manifest.toml; throws std::runtime_error for one that
