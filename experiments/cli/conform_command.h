@@ -13,8 +13,8 @@ struct ConformOptions {
   std::filesystem::path scenarios;  // the bundled scenario files
 };
 
-// The exit status: 0 when every check passes, 1 when one fails, 2 (with a message on
-// `errors`) when no planner has that name.
-int run_conform(const ConformOptions& options, std::ostream& out, std::ostream& errors);
+// True when every check passes; throws std::invalid_argument (with a did-you-mean) when no
+// planner has that name.
+bool run_conform(const ConformOptions& options, std::ostream& out);
 
 }  // namespace replan::experiments

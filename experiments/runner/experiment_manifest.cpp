@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "experiments/program_version.h"
+#include "experiments/runner/input_fingerprint.h"
 #include "experiments/scenario/planner_parameters.h"
 #include "experiments/scenario/scenario_keys.h"
 #include "geometry/base/number_text.h"
@@ -128,7 +130,8 @@ class ManifestParser {
     const toml::node* node = table.get(key);
     if (!node) return 0;
     const std::optional<double> value = node->value<double>();
-    if (!value || !(*value >= 0)) fail(std::string(key) + " is not a number of seconds");
+    if (!value || !(*value >= 0) || !std::isfinite(*value))
+      fail(std::string(key) + " is not a finite number of seconds");
     return *value;
   }
 
@@ -323,6 +326,11 @@ ScenarioSettings scenario_settings(const Scenario& scenario,
   for (const ScenarioKey& key : scenario_keys()) {
     if (const std::optional<std::string> text = key.value_text(scenario)) settings.keys[std::string(key.name)] = *text;
   }
+  // The files' contents beside their names: an edited map is another scenario.
+  if (!scenario.map.empty()) settings.keys["content.map"] = to_toml(ScenarioValue(input_fingerprint(scenario.map)));
+  if (scenario.moving.positions) {
+    settings.keys["content.moving.positions"] = to_toml(ScenarioValue(input_fingerprint(*scenario.moving.positions)));
+  }
   for (const planners::PlannerDescription* planner : planners) {
     auto& parameters = settings.planners[planner->name];
     for (const auto& [name, value] : resolve_planner_parameters(scenario, *planner)) {
@@ -335,11 +343,13 @@ ScenarioSettings scenario_settings(const Scenario& scenario,
   return settings;
 }
 
+std::string program_version() { return REPLAN_PROGRAM_VERSION; }
+
 ManifestInvocation start_invocation(std::string command) {
   ManifestInvocation invocation;
   invocation.command = std::move(command);
   invocation.started = utc_now();
-  invocation.version = REPLAN_PROGRAM_VERSION;
+  invocation.version = program_version();
   invocation.compiler = compiler();
   invocation.machine = machine();
   return invocation;
