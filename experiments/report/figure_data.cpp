@@ -153,7 +153,7 @@ void write_sweep_data(const Summary& summary, const SweepFamily& sweep, const Th
   check_written(out, file);
 }
 
-void write_time_data(const std::vector<RunRow>& rows, const Summary& summary, const std::string& scenario,
+void write_time_data(const std::vector<RunResult>& runs, const Summary& summary, const std::string& scenario,
                      const ThesisReference* thesis, const std::vector<std::string>& planners, const fs::path& times,
                      const fs::path& means) {
   std::ofstream times_out(times, std::ios::binary | std::ios::trunc);
@@ -166,10 +166,10 @@ void write_time_data(const std::vector<RunRow>& rows, const Summary& summary, co
     if (i > 0) times_out << "\n\n";
     times_out << "# " << planners[i] << '\n';
     std::size_t successes = 0;
-    for (const RunRow& row : rows) {
-      if (row.value("scenario") != scenario || row.value("planner") != planners[i]) continue;
-      if (!row.ok() || row.value("success") != "true") continue;
-      times_out << row.value("time_to_goal") << '\n';
+    for (const RunResult& result : runs) {
+      const RunRecord& run = result.record;
+      if (run.scenario != scenario || run.planner != planners[i] || !result.ok() || !run.success) continue;
+      times_out << number_text(*run.time_to_goal) << '\n';
       ++successes;
     }
     // gnuplot's `index` counts blocks by their data lines; an empty block would shift the rest.

@@ -48,7 +48,7 @@ void write_sweep_data(const Summary& summary, const SweepFamily& sweep, const Th
 // `times`: one block per planner of the times to goal of its successful runs, one a line
 // (a lone "NaN" when none succeeded). `means`: a line per planner: its position from 1,
 // its name, our mean time and the thesis's ("NaN" where unknown).
-void write_time_data(const std::vector<RunRow>& rows, const Summary& summary, const std::string& scenario,
+void write_time_data(const std::vector<RunResult>& runs, const Summary& summary, const std::string& scenario,
                      const ThesisReference* thesis, const std::vector<std::string>& planners,
                      const std::filesystem::path& times, const std::filesystem::path& means);
 

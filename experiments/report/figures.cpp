@@ -67,8 +67,8 @@ std::string box_plot_name(const std::string& scenario) {
 
 FigureList write_figures(const FigureOptions& options) {
   require_program("gnuplot", "gnuplot-nox");
-  const std::vector<RunRow> rows = read_runs_file(options.folder / "runs.csv");
-  const Summary summary = summarize(rows, std::nullopt);
+  const std::vector<RunResult> results = read_run_results(options.folder / "runs.csv");
+  const Summary summary = summarize(results, std::nullopt);
   std::optional<ThesisReference> thesis;
   if (!options.thesis_reference.empty() && fs::exists(options.thesis_reference / "thesis.csv")) {
     thesis.emplace(options.thesis_reference);
@@ -101,7 +101,7 @@ FigureList write_figures(const FigureOptions& options) {
     const std::string name = box_plot_name(scenario);
     const std::string times = "data/" + name + ".dat";
     const std::string means = "data/" + name + "-means.dat";
-    write_time_data(rows, summary, scenario, reference, planners, figures / times, figures / means);
+    write_time_data(results, summary, scenario, reference, planners, figures / times, figures / means);
     std::size_t arrivals = 0;
     for (const PlannerSummary& row : summary.planners) {
       if (row.scenario == scenario) arrivals += row.successes;

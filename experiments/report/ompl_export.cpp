@@ -68,19 +68,16 @@ const std::vector<std::string_view>& run_statuses() {
   return statuses;
 }
 
-std::string status_index(const std::string& status) {
-  if (status == status_ok) return "0";
-  if (status.starts_with(status_error_prefix)) return "1";
-  if (status.starts_with(status_crashed_prefix)) return "2";
-  return "3";
-}
+// run_statuses() lists the statuses in RunStatus's order.
+std::string status_index(RunStatus status) { return std::to_string(static_cast<int>(status)); }
 
-std::string ompl_value(const RunRow& row, const Column& column) {
-  if (column.kind == Kind::run_status) return status_index(row.value(column.runs_column));
+// `row` is row_of(result): the values as runs.csv writes them, empty where unmeasured.
+std::string ompl_value(const RunResult& result, const RunRow& row, const Column& column) {
+  if (column.kind == Kind::run_status) return status_index(result.status);
   const std::string& value = row.value(column.runs_column);
   // A run that failed reached no goal, whatever else it left unmeasured.
   if (column.kind != Kind::boolean) return value;
-  if (value.empty()) return row.ok() ? "" : "0";
+  if (!result.ok()) return "0";
   return value == "true" ? "1" : "0";
 }
 
@@ -103,7 +100,7 @@ std::string column_name(const std::string& key) {
 }
 
 struct ScenarioRuns {
-  std::map<std::string, std::vector<const RunRow*>> by_planner;
+  std::map<std::string, std::vector<const RunResult*>> by_planner;
 };
 
 void write_log(std::ostream& out, const std::string& scenario, const ScenarioRuns& runs,
@@ -158,8 +155,8 @@ void write_log(std::ostream& out, const std::string& scenario, const ScenarioRun
   double cpu_seconds = 0;
   for (const auto& [planner, rows] : runs.by_planner) {
     most_runs = std::max(most_runs, rows.size());
-    for (const RunRow* row : rows) {
-      if (const auto cpu = parse_finite_decimal(row->value("planning_cpu_seconds")).value) cpu_seconds += *cpu;
+    for (const RunResult* result : rows) {
+      if (result->ok()) cpu_seconds += result->record.planning_cpu_seconds;
     }
   }
   out << most_runs << " runs per planner\n";
@@ -183,8 +180,9 @@ void write_log(std::ostream& out, const std::string& scenario, const ScenarioRun
     out << columns().size() << " properties for each run\n";
     for (const Column& column : columns()) out << column.ompl_name << ' ' << type_name(column.kind) << '\n';
     out << rows.size() << " runs\n";
-    for (const RunRow* row : rows) {
-      for (const Column& column : columns()) out << ompl_value(*row, column) << "; ";
+    for (const RunResult* result : rows) {
+      const RunRow row = row_of(*result);
+      for (const Column& column : columns()) out << ompl_value(*result, row, column) << "; ";
       out << '\n';
     }
     out << ".\n";
@@ -194,10 +192,12 @@ void write_log(std::ostream& out, const std::string& scenario, const ScenarioRun
 }  // namespace
 
 std::vector<fs::path> export_ompl_logs(const fs::path& folder, const fs::path& out) {
-  const std::vector<RunRow> rows = read_runs_file(folder / "runs.csv");
+  const std::vector<RunResult> results = read_run_results(folder / "runs.csv");
   const std::optional<Manifest> manifest = read_manifest(folder);
   std::map<std::string, ScenarioRuns> scenarios;
-  for (const RunRow& row : rows) scenarios[row.value("scenario")].by_planner[row.value("planner")].push_back(&row);
+  for (const RunResult& result : results) {
+    scenarios[result.record.scenario].by_planner[result.record.planner].push_back(&result);
+  }
   const fs::path target = out.empty() ? folder / "ompl" : out;
   fs::create_directories(target);
   std::vector<fs::path> written;

@@ -17,7 +17,7 @@ namespace replan::experiments {
 void write_report(const ReportOptions& options) {
   namespace fs = std::filesystem;
   const fs::path runs_file = options.folder / "runs.csv";
-  const Summary summary = summarize(read_runs_file(runs_file), options.reference);
+  const Summary summary = summarize(read_run_results(runs_file), options.reference);
   write_summary_csv(summary, options.folder / "summary.csv");
 
   std::optional<ThesisReference> thesis;

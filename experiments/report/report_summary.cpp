@@ -9,54 +9,11 @@
 
 #include "geometry/base/csv.h"
 #include "geometry/base/number_text.h"
-#include "geometry/base/parse_decimal.h"
 
 namespace replan::experiments {
 namespace {
 
 constexpr std::string_view default_reference = "multistage";
-
-// What the summary reads of one run.
-struct RunMeasures {
-  int run = 0;
-  bool success = false;
-  bool success_without_contact = false;
-  std::optional<double> time_to_goal;
-  double collision_checks = 0;
-  double lookups = 0;
-};
-
-[[noreturn]] void bad_value(const RunRow& row, std::string_view column, const std::string& problem) {
-  const RunKey key = row.key();
-  throw std::runtime_error("runs.csv: run " + std::to_string(key.run) + " of " + key.planner + " in " + key.scenario +
-                           ": " + std::string(column) + " " + problem);
-}
-
-bool boolean(const RunRow& row, std::string_view column) {
-  const std::string& text = row.value(column);
-  if (text != "true" && text != "false") bad_value(row, column, "is '" + text + "', not true or false");
-  return text == "true";
-}
-
-std::optional<double> number(const RunRow& row, std::string_view column) {
-  const std::string& text = row.value(column);
-  if (text.empty()) return std::nullopt;
-  const ParsedDecimal parsed = parse_finite_decimal(text);
-  if (!parsed.value) bad_value(row, column, parsed.problem);
-  return parsed.value;
-}
-
-RunMeasures measures_of(const RunRow& row) {
-  RunMeasures measures;
-  measures.run = row.key().run;
-  measures.success = boolean(row, "success");
-  measures.success_without_contact = boolean(row, "success_without_contact");
-  measures.time_to_goal = number(row, "time_to_goal");
-  if (measures.success && !measures.time_to_goal) bad_value(row, "time_to_goal", "is empty for a successful run");
-  measures.collision_checks = number(row, "collision_checks").value_or(0);
-  measures.lookups = number(row, "lookups").value_or(0);
-  return measures;
-}
 
 std::string choose_reference(const std::set<std::string>& planners, const std::optional<std::string>& requested) {
   if (requested) return *requested;
@@ -64,28 +21,28 @@ std::string choose_reference(const std::set<std::string>& planners, const std::o
   return planners.empty() ? std::string() : *planners.begin();
 }
 
-std::map<int, double> successful_times(const std::vector<RunMeasures>& runs) {
+std::map<int, double> successful_times(const std::vector<RunRecord>& runs) {
   std::map<int, double> times;
-  for (const RunMeasures& run : runs) {
+  for (const RunRecord& run : runs) {
     if (run.success) times[run.run] = *run.time_to_goal;
   }
   return times;
 }
 
-PlannerSummary summarize_cell(const std::vector<RunMeasures>& runs) {
+PlannerSummary summarize_cell(const std::vector<RunRecord>& runs) {
   PlannerSummary summary;
   summary.runs = runs.size();
   std::vector<double> times;
   std::vector<double> checks;
   std::vector<double> lookups;
-  for (const RunMeasures& run : runs) {
+  for (const RunRecord& run : runs) {
     if (run.success) {
       ++summary.successes;
       times.push_back(*run.time_to_goal);
     }
     if (run.success_without_contact) ++summary.successes_without_contact;
-    checks.push_back(run.collision_checks);
-    lookups.push_back(run.lookups);
+    checks.push_back(static_cast<double>(run.collision_checks));
+    lookups.push_back(static_cast<double>(run.lookups));
   }
   summary.collision_checks_mean = mean(checks);
   summary.lookups_mean = mean(lookups);
@@ -124,18 +81,17 @@ std::optional<double> PlannerSummary::success_without_contact_rate() const {
   return 100.0 * static_cast<double>(successes_without_contact) / static_cast<double>(runs);
 }
 
-Summary summarize(const std::vector<RunRow>& rows, const std::optional<std::string>& requested_reference) {
+Summary summarize(const std::vector<RunResult>& results, const std::optional<std::string>& requested_reference) {
   // (scenario, planner) -> its finished runs, and how many failed (threw, crashed or timed out).
-  std::map<std::pair<std::string, std::string>, std::vector<RunMeasures>> runs;
+  std::map<std::pair<std::string, std::string>, std::vector<RunRecord>> runs;
   std::map<std::pair<std::string, std::string>, std::size_t> errors;
   std::set<std::string> planners;
-  for (const RunRow& row : rows) {
-    const RunKey key = row.key();
-    const std::pair cell{key.scenario, key.planner};
-    planners.insert(key.planner);
+  for (const RunResult& result : results) {
+    const std::pair cell{result.record.scenario, result.record.planner};
+    planners.insert(result.record.planner);
     runs[cell];
-    if (row.ok()) {
-      runs[cell].push_back(measures_of(row));
+    if (result.ok()) {
+      runs[cell].push_back(result.record);
     } else {
       ++errors[cell];
     }
@@ -144,7 +100,7 @@ Summary summarize(const std::vector<RunRow>& rows, const std::optional<std::stri
   summary.reference = choose_reference(planners, requested_reference);
   // runs.csv holds rows in the order runs finished; statistics that draw from the runs
   // (the bootstrap) must not depend on it.
-  for (auto& [cell, cell_runs] : runs) std::ranges::sort(cell_runs, {}, &RunMeasures::run);
+  for (auto& [cell, cell_runs] : runs) std::ranges::sort(cell_runs, {}, &RunRecord::run);
   for (const auto& [cell, cell_runs] : runs) {
     PlannerSummary planner = summarize_cell(cell_runs);
     planner.scenario = cell.first;

@@ -44,7 +44,7 @@ struct Summary {
 
 // The reference planner: `requested` if given, else "multistage" when it ran, else the
 // first planner by name.
-Summary summarize(const std::vector<RunRow>& rows, const std::optional<std::string>& requested_reference);
+Summary summarize(const std::vector<RunResult>& results, const std::optional<std::string>& requested_reference);
 
 // summary.csv: one row per (scenario, planner), full precision, empty where undefined.
 void write_summary_csv(const Summary& summary, const std::filesystem::path& file);

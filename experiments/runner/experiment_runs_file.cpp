@@ -54,14 +54,18 @@ std::optional<int> parse_run(const std::string& text) {
   return run;
 }
 
-bool is_failure(std::string_view status) {
-  return status.starts_with(status_error_prefix) || status.starts_with(status_crashed_prefix) ||
-         status.starts_with(status_timeout_prefix);
-}
+// The failures' prefixes, each with the status it tells.
+struct FailurePrefix {
+  std::string_view prefix;
+  RunStatus status;
+};
+constexpr FailurePrefix failure_prefixes[] = {{status_error_prefix, RunStatus::error},
+                                              {status_crashed_prefix, RunStatus::crashed},
+                                              {status_timeout_prefix, RunStatus::timeout}};
 
-// The rows of the complete lines of a runs.csv (every line ended by '\n').
-std::vector<RunRow> parse_rows(std::string_view text, const fs::path& file) {
-  std::vector<RunRow> rows;
+// The results of the complete lines of a runs.csv (every line ended by '\n').
+std::vector<RunResult> parse_rows(std::string_view text, const fs::path& file) {
+  std::vector<RunResult> results;
   std::set<RunKey> keys;
   std::size_t line_number = 0;
   while (!text.empty()) {
@@ -82,20 +86,16 @@ std::vector<RunRow> parse_rows(std::string_view text, const fs::path& file) {
       fail(file, line_number,
            "has " + std::to_string(fields->size()) + " fields, not " + std::to_string(runs_file_columns().size()));
     }
-    if (!parse_run((*fields)[run_column])) fail(file, line_number, "run is not a run index");
-    if (const std::string& status = fields->back(); status != status_ok && !is_failure(status)) {
-      fail(file, line_number, "status is '" + status + "', neither ok nor an error, a crash or a timeout");
-    }
-    RunRow row{std::move(*fields)};
-    if (!keys.insert(row.key()).second) {
+    RunResult result = parse_run_result({runs_file_columns(), *fields, file.string(), line_number});
+    if (!keys.insert(result.key()).second) {
       fail(file, line_number,
-           "repeats run " + row.values[run_column] + " of " + row.values[planner_column] + " in " +
-               row.values[scenario_column]);
+           "repeats run " + std::to_string(result.record.run) + " of " + result.record.planner + " in " +
+               result.record.scenario);
     }
-    rows.push_back(std::move(row));
+    results.push_back(std::move(result));
   }
   if (line_number == 0) fail(file, 1, "is empty: no header");
-  return rows;
+  return results;
 }
 
 std::string header_line() { return csv_line(runs_file_columns()); }
@@ -122,6 +122,33 @@ RunKey RunRow::key() const {
   return {values[scenario_column], values[planner_column], parse_run(values[run_column]).value_or(-1)};
 }
 
+std::string status_text(RunStatus status, std::string_view detail) {
+  if (status == RunStatus::ok) return std::string(status_ok);
+  const auto found = std::ranges::find(failure_prefixes, status, &FailurePrefix::status);
+  return std::string(found->prefix) + std::string(detail);
+}
+
+RunResult parse_run_result(const RowText& row) {
+  const std::string& status = row.value("status");
+  RunResult result;
+  if (status != status_ok) {
+    const auto found = std::ranges::find_if(
+        failure_prefixes, [&status](const FailurePrefix& failure) { return status.starts_with(failure.prefix); });
+    if (found == std::end(failure_prefixes)) {
+      row.refuse("status", "'" + status + "' is neither ok nor an error, a crash or a timeout");
+    }
+    result.status = found->status;
+    result.status_detail = status.substr(found->prefix.size());
+  }
+  result.record = parse_run_record(row, result.ok() ? RecordPart::whole : RecordPart::key_and_seed);
+  return result;
+}
+
+RunRow row_of(const RunResult& result) {
+  if (result.ok()) return ok_row(result.record);
+  return failed_row(result.key(), result.record.seed, status_text(result.status, result.status_detail));
+}
+
 RunRow ok_row(const RunRecord& record) {
   RunRow row{run_record_values(record)};
   row.values.emplace_back(status_ok);
@@ -142,7 +169,7 @@ RunRow error_row(const RunKey& key, std::uint64_t seed, std::string_view message
   return failed_row(key, seed, std::string(status_error_prefix) + std::string(message));
 }
 
-std::vector<RunRow> read_runs_file(const fs::path& file) {
+std::vector<RunResult> read_run_results(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error(file.string() + ": cannot be read");
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -151,6 +178,12 @@ std::vector<RunRow> read_runs_file(const fs::path& file) {
          "ends in a partial row (an experiment was stopped); rerun it to complete the file");
   }
   return parse_rows(text, file);
+}
+
+std::vector<RunRow> read_runs_file(const fs::path& file) {
+  std::vector<RunRow> rows;
+  for (const RunResult& result : read_run_results(file)) rows.push_back(row_of(result));
+  return rows;
 }
 
 void write_runs_file(const fs::path& file, const std::vector<RunRow>& rows) {
@@ -188,7 +221,7 @@ RunsFileWriter::RunsFileWriter(const fs::path& file, Existing existing) : file_(
     if (text.empty()) {
       write_all(header_line());
     } else {
-      for (const RunRow& row : parse_rows(text, file)) recorded_.insert(row.key());
+      for (const RunResult& result : parse_rows(text, file)) recorded_.insert(result.key());
     }
   } catch (...) {
     ::close(descriptor_);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "experiments/sim/run_record.h"
+#include "experiments/sim/run_record_row.h"
 
 namespace replan::experiments {
 
@@ -43,6 +44,31 @@ struct RunRow {
   bool ok() const { return value("status") == status_ok; }
 };
 
+// How a run ended, as its row's status says.
+enum class RunStatus { ok, error, crashed, timeout };
+
+// A row of runs.csv read back: the record (of a failed run only its key and seed) and how
+// the run ended, with a failure's detail (what follows "crashed: ", say).
+struct RunResult {
+  RunRecord record;
+  RunStatus status = RunStatus::ok;
+  std::string status_detail;  // empty for ok
+
+  RunKey key() const { return {record.scenario, record.planner, record.run}; }
+  bool ok() const { return status == RunStatus::ok; }
+  friend bool operator==(const RunResult&, const RunResult&) = default;
+};
+
+// The status column's text: "ok", or a failure's prefix followed by its detail.
+std::string status_text(RunStatus status, std::string_view detail);
+
+// One row of runs.csv, its columns found by name. A failed run's measurements must be
+// empty. Throws FileError naming the row's file, line and the column at fault.
+RunResult parse_run_result(const RowText& row);
+
+// The row that reads back as `result`: the inverse of parse_run_result.
+RunRow row_of(const RunResult& result);
+
 RunRow ok_row(const RunRecord& record);
 // A run that failed: its key and seed, `status` (a failure prefix and what happened),
 // every measurement empty.
@@ -51,7 +77,10 @@ RunRow failed_row(const RunKey& key, std::uint64_t seed, std::string status);
 RunRow error_row(const RunKey& key, std::uint64_t seed, std::string_view message);
 
 // Reads runs.csv strictly: the header must be runs_file_columns(), every row complete
-// and well formed, no key twice. Throws std::runtime_error naming the file and line.
+// and well formed (parse_run_result), no key twice. Throws std::runtime_error naming the
+// file and line (and the column, for a bad value).
+std::vector<RunResult> read_run_results(const std::filesystem::path& file);
+// The same rows as text, each as row_of() writes it (to compare and write back rows).
 std::vector<RunRow> read_runs_file(const std::filesystem::path& file);
 
 // Writes a whole runs.csv (header and rows), replacing the file.

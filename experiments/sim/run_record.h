@@ -28,6 +28,8 @@ struct RunRecord {
   std::optional<double> first_contact_time;
   std::optional<double> min_clearance;  // empty when the world has no obstacle
   std::uint64_t ticks = 0;
+
+  friend bool operator==(const RunRecord&, const RunRecord&) = default;
 };
 
 // Column names, in order, and the values as text (empty for unmeasured).

@@ -30,7 +30,7 @@ const fs::path fixture = source("tests/data/experiments/runs-rankings.csv");
 // sweep sweep-moving-map1-10 and -20 (multistage, drrt-adv); the made-up reference of
 // tests/data/reference-small has multistage at both counts and drrt-adv at 10 only.
 TEST_CASE("sweeps are told by their scenarios' names, their axis by the manifest", "[figures]") {
-  const Summary summary = replan::experiments::summarize(replan::experiments::read_runs_file(fixture), std::nullopt);
+  const Summary summary = replan::experiments::summarize(replan::experiments::read_run_results(fixture), std::nullopt);
   auto sweeps = replan::experiments::sweep_families(summary, std::nullopt);
   REQUIRE(sweeps.size() == 1);  // dynamic-map1 ends in "map1", not in "-<number>"
   CHECK(sweeps[0].name == "sweep-moving-map1");
@@ -48,7 +48,7 @@ TEST_CASE("sweeps are told by their scenarios' names, their axis by the manifest
 }
 
 TEST_CASE("planners keep the thesis's legend order and their colours", "[figures]") {
-  const Summary summary = replan::experiments::summarize(replan::experiments::read_runs_file(fixture), std::nullopt);
+  const Summary summary = replan::experiments::summarize(replan::experiments::read_run_results(fixture), std::nullopt);
   const auto order = replan::experiments::figure_planner_order(summary, {"dynamic-map1"});
   CHECK(order == std::vector<std::string>{"multistage", "drrt-adv", "mprrt-adv", "rrt-epn", "rrt"});
   // style.gp: 1 multistage, 2 drrt-noadv, 3 drrt-adv, 4 mprrt-noadv, 5 mprrt-adv, 6 rrt-epn.
@@ -58,7 +58,7 @@ TEST_CASE("planners keep the thesis's legend order and their colours", "[figures
 }
 
 TEST_CASE("the figures' data files", "[figures]") {
-  const auto rows = replan::experiments::read_runs_file(fixture);
+  const auto rows = replan::experiments::read_run_results(fixture);
   const Summary summary = replan::experiments::summarize(rows, std::nullopt);
   const replan::experiments::ThesisReference thesis(source("tests/data/reference-small"));
   const fs::path folder = fresh_folder("figure-data");

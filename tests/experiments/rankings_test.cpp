@@ -22,7 +22,7 @@ using replan::test_support::source;
 namespace {
 
 std::vector<RankingComparison> fixture_rankings() {
-  const auto rows = replan::experiments::read_runs_file(source("tests/data/experiments/runs-rankings.csv"));
+  const auto rows = replan::experiments::read_run_results(source("tests/data/experiments/runs-rankings.csv"));
   const auto summary = replan::experiments::summarize(rows, std::nullopt);
   const replan::experiments::ThesisReference thesis(source("tests/data/reference-small"));
   return replan::experiments::compare_rankings(summary, thesis);

@@ -14,7 +14,7 @@
 
 namespace fs = std::filesystem;
 using replan::experiments::PlannerSummary;
-using replan::experiments::read_runs_file;
+using replan::experiments::read_run_results;
 using replan::experiments::summarize;
 using replan::experiments::Summary;
 using replan::test_support::contents;
@@ -39,7 +39,7 @@ const PlannerSummary& cell(const Summary& summary, const std::string& scenario, 
 // and three failed runs of rrt-connect in "tiny". Expected values by hand; those marked
 // python3 from an independent Python transcription (see statistics_test.cpp).
 TEST_CASE("the summary's statistics of a small fixed runs.csv", "[report]") {
-  const Summary summary = summarize(read_runs_file(small_runs), std::nullopt);
+  const Summary summary = summarize(read_run_results(small_runs), std::nullopt);
   CHECK(summary.reference == "multistage");  // the default when it ran
   REQUIRE(summary.planners.size() == 3);
   CHECK(summary.planners[0].planner == "drrt-adv");  // sorted by scenario, then planner
@@ -87,7 +87,7 @@ TEST_CASE("the summary's statistics of a small fixed runs.csv", "[report]") {
 }
 
 TEST_CASE("the option --reference chooses the planner the others are tested against", "[report]") {
-  const Summary summary = summarize(read_runs_file(small_runs), std::string("drrt-adv"));
+  const Summary summary = summarize(read_run_results(small_runs), std::string("drrt-adv"));
   const PlannerSummary& multistage = cell(summary, "dynamic-map1", "multistage");
   CHECK(*multistage.reference_pairs == 4);
   CHECK(multistage.versus_reference->z == Approx(-2 / std::sqrt(3.375)));

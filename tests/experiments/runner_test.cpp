@@ -56,9 +56,9 @@ ExperimentOutcome run(const std::string& name, const fs::path& out, std::size_t 
 }
 
 // The rows sorted: jobs finish in any order.
-std::vector<std::vector<std::string>> rows_of(const fs::path& folder) {
-  auto rows = replan::test_support::rows_without_cpu_seconds(folder);
-  std::ranges::sort(rows);
+std::vector<replan::experiments::RunResult> rows_of(const fs::path& folder) {
+  auto rows = replan::test_support::results_without_cpu_seconds(folder);
+  std::ranges::sort(rows, {}, &replan::experiments::RunResult::key);
   return rows;
 }
 
@@ -91,9 +91,8 @@ TEST_CASE("one row per run, the same for one job as for two", "[runner]") {
   CHECK(rows == rows_of(two_jobs));
   // The walled goal is never reached; the corridor always is.
   for (const auto& row : rows) {
-    const bool success = row[replan::experiments::runs_file_column("success")] == "true";
-    CHECK(success == (row[0] != "tiny-walled-goal"));
-    CHECK(row.back() == "ok");
+    CHECK(row.record.success == (row.record.scenario != "tiny-walled-goal"));
+    CHECK(row.ok());
   }
 }
 

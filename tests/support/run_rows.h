@@ -2,12 +2,13 @@
 #pragma once
 
 #include <filesystem>
-#include <string>
 #include <vector>
+
+#include "experiments/runner/experiment_runs_file.h"
 
 namespace replan::test_support {
 
-// The rows in file order, with the one column no two runs share (CPU seconds) blanked.
-std::vector<std::vector<std::string>> rows_without_cpu_seconds(const std::filesystem::path& folder);
+// The rows in file order, with the one measurement no two runs share (CPU seconds) zeroed.
+std::vector<experiments::RunResult> results_without_cpu_seconds(const std::filesystem::path& folder);
 
 }  // namespace replan::test_support
