@@ -1,7 +1,6 @@
 #include "experiments/sim/robot_motion.h"
 
 #include <algorithm>
-#include <cmath>
 
 namespace replan::experiments {
 
@@ -17,7 +16,7 @@ RobotMotion drive(const std::vector<geometry::Point>& polyline, double step_leng
   RobotMotion motion{{polyline.front()}, {0}};
   double driven = 0;
   for (std::size_t i = 1; i < polyline.size(); ++i) {
-    driven += std::hypot(polyline[i].x - polyline[i - 1].x, polyline[i].y - polyline[i - 1].y);
+    driven += geometry::distance(polyline[i - 1], polyline[i]);
     motion.points.push_back(polyline[i]);
     // Rounding must not push a time past the tick's end.
     motion.times.push_back(std::min(1.0, driven / step_length));

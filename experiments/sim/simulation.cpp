@@ -144,7 +144,7 @@ RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescript
     }
     const RobotMotion motion = drive(driven, step);
     for (const RobotMotion::Piece& piece : motion.pieces()) {
-      record.path_length += planners::distance(piece.motion.source, piece.motion.target);
+      record.path_length += geometry::distance(piece.motion.source, piece.motion.target);
     }
     world.advance(motion);
     ++record.ticks;

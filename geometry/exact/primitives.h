@@ -5,6 +5,7 @@
 // top-left corner of the map, in map units.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -32,5 +33,9 @@ struct Box {
 };
 
 using ObstacleId = std::uint32_t;
+
+// Euclidean, as hypot computes it: no overflow or underflow in the squares, and the same
+// double either way round (b - a is exactly -(a - b)).
+inline double distance(Point a, Point b) { return std::hypot(b.x - a.x, b.y - a.y); }
 
 }  // namespace replan::geometry

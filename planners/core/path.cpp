@@ -1,10 +1,6 @@
 #include "planners/core/path.h"
 
-#include <cmath>
-
 namespace replan::planners {
-
-double distance(geometry::Point a, geometry::Point b) { return std::hypot(b.x - a.x, b.y - a.y); }
 
 double Path::length() const {
   double total = 0;

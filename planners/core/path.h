@@ -34,6 +34,4 @@ class Path {
   std::vector<geometry::Point> waypoints_;
 };
 
-double distance(geometry::Point a, geometry::Point b);
-
 }  // namespace replan::planners

@@ -40,7 +40,7 @@ Point along(const Path& path, double fraction) {
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Point a = path.waypoints()[i - 1];
     const Point b = path.waypoints()[i];
-    const double leg = replan::planners::distance(a, b);
+    const double leg = replan::geometry::distance(a, b);
     if (remaining <= leg) return {a.x + (b.x - a.x) * remaining / leg, a.y + (b.y - a.y) * remaining / leg};
     remaining -= leg;
   }

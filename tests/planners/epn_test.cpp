@@ -73,7 +73,7 @@ TEST_CASE("every individual starts again at the robot, without the waypoints it 
   REQUIRE(offered.size() >= 3);
   const std::vector<Point> before = offered.waypoints();
   // Past the first waypoint and a little beyond.
-  offered.advance(replan::planners::distance(before[0], before[1]) + 1);
+  offered.advance(replan::geometry::distance(before[0], before[1]) + 1);
   context.robot = offered.front();
   navigator.update(context, offered);
 

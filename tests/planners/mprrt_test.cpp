@@ -216,7 +216,7 @@ TEST_CASE("MP-RRT reconnects a subtree cut off by obstacles that then move away"
 
   // Two small squares land on the path, one on a long edge near each end; the part of the
   // tree between them is cut off both ways.
-  const auto long_edge = [&path](std::size_t i) { return replan::planners::distance(path[i], path[i + 1]) > 30; };
+  const auto long_edge = [&path](std::size_t i) { return replan::geometry::distance(path[i], path[i + 1]) > 30; };
   std::size_t near_start = 1;
   while (near_start + 2 < path.size() && !long_edge(near_start)) ++near_start;
   std::size_t near_goal = path.size() - 2;

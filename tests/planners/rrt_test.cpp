@@ -10,11 +10,11 @@
 
 using replan::geometry::Box;
 using replan::geometry::CollisionChecker;
+using replan::geometry::distance;
 using replan::geometry::LookupCounter;
 using replan::geometry::Obstacle;
 using replan::geometry::Point;
 using replan::planners::BlockedExtension;
-using replan::planners::distance;
 using replan::planners::PlanningContext;
 using replan::planners::rrt_description;
 using replan::planners::SingleTreeRrt;
