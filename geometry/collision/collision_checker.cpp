@@ -8,22 +8,6 @@
 
 namespace replan::geometry {
 
-namespace {
-
-// Where the segment leaves the open box it starts in (0 when it starts outside).
-double exit_parameter(const Segment& s, const Box& box) {
-  double exit = 1;
-  const auto clip = [&exit](double origin, double delta, double low, double high) {
-    if (delta > 0) exit = std::min(exit, (high - origin) / delta);
-    if (delta < 0) exit = std::min(exit, (low - origin) / delta);
-  };
-  clip(s.source.x, s.target.x - s.source.x, box.min.x, box.max.x);
-  clip(s.source.y, s.target.y - s.source.y, box.min.y, box.max.y);
-  return std::clamp(exit, 0.0, 1.0);
-}
-
-}  // namespace
-
 double CollisionChecker::default_cell_size(const Box& map_bounds) {
   constexpr double cells_along_longer_side = 50;
   const double longer_side = std::max(map_bounds.width(), map_bounds.height());

@@ -25,4 +25,15 @@ double entry_parameter(const Segment& segment, const Box& box) {
   return std::min(entry, 1.0);
 }
 
+double exit_parameter(const Segment& segment, const Box& box) {
+  double exit = 1;
+  const auto clip = [&exit](double origin, double delta, double low, double high) {
+    if (delta > 0) exit = std::min(exit, (high - origin) / delta);
+    if (delta < 0) exit = std::min(exit, (low - origin) / delta);
+  };
+  clip(segment.source.x, segment.target.x - segment.source.x, box.min.x, box.max.x);
+  clip(segment.source.y, segment.target.y - segment.source.y, box.min.y, box.max.y);
+  return std::max(exit, 0.0);  // exit starts at 1 and only falls
+}
+
 }  // namespace replan::geometry

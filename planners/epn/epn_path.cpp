@@ -39,18 +39,6 @@ std::optional<MetBox> box_of(const geometry::CollisionChecker& known, geometry::
   return std::nullopt;
 }
 
-// Where a segment that meets the box leaves it (Liang-Barsky, rounded).
-double exit_parameter(const geometry::Segment& s, const geometry::Box& box) {
-  double exit = 1;
-  const auto clip = [&exit](double origin, double delta, double low, double high) {
-    if (delta > 0) exit = std::min(exit, (high - origin) / delta);
-    if (delta < 0) exit = std::min(exit, (low - origin) / delta);
-  };
-  clip(s.source.x, s.target.x - s.source.x, box.min.x, box.max.x);
-  clip(s.source.y, s.target.y - s.source.y, box.min.y, box.max.y);
-  return std::max(exit, 0.0);
-}
-
 }  // namespace
 
 geometry::Box joined_box(const geometry::Box& a, const geometry::Box& b) {
@@ -86,7 +74,7 @@ std::vector<ObstacleRegion> EpnEvaluator::obstacle_regions(const geometry::Segme
     }
     // Beyond the map's boundary nothing more is counted.
     if (!met) break;
-    previous_exit = resume + exit_parameter(rest, met->box) * (1 - resume);
+    previous_exit = resume + geometry::exit_parameter(rest, met->box) * (1 - resume);
     if (previous_exit >= 1 || length == 0) break;
     resume = previous_exit + step_past_exit / length;
     if (resume >= 1) break;
