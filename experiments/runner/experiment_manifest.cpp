@@ -13,6 +13,7 @@
 #include "experiments/program_version.h"
 #include "experiments/scenario/planner_parameters.h"
 #include "experiments/scenario/scenario_keys.h"
+#include "experiments/scenario/toml_value.h"
 #include "geometry/base/number_text.h"
 
 namespace replan::experiments {
@@ -58,14 +59,6 @@ std::string machine() {
   utsname name{};
   if (uname(&name) != 0) return "unknown";
   return std::string(name.sysname) + " " + name.nodename + " " + name.release + " " + name.version + " " + name.machine;
-}
-
-std::optional<ScenarioValue> single_value(const toml::node& node) {
-  if (const auto* boolean = node.as_boolean()) return ScenarioValue(boolean->get());
-  if (const auto* integer = node.as_integer()) return ScenarioValue(integer->get());
-  if (const auto* real = node.as_floating_point()) return ScenarioValue(real->get());
-  if (const auto* text = node.as_string()) return ScenarioValue(text->get());
-  return std::nullopt;
 }
 
 class ManifestParser {

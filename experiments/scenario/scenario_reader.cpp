@@ -13,6 +13,7 @@
 
 #include "experiments/scenario/scenario_error.h"
 #include "experiments/scenario/scenario_keys.h"
+#include "experiments/scenario/toml_value.h"
 
 namespace replan::experiments {
 
@@ -38,15 +39,6 @@ std::string describe(const toml::node& node) {
     default:
       return "a single value";
   }
-}
-
-// A boolean, integer, float or string; nullopt for tables, arrays and dates.
-std::optional<ScenarioValue> single_value(const toml::node& node) {
-  if (const auto* boolean = node.as_boolean()) return ScenarioValue(boolean->get());
-  if (const auto* integer = node.as_integer()) return ScenarioValue(integer->get());
-  if (const auto* real = node.as_floating_point()) return ScenarioValue(real->get());
-  if (const auto* text = node.as_string()) return ScenarioValue(text->get());
-  return std::nullopt;
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
