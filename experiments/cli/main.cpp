@@ -6,7 +6,9 @@
 
 #include "experiments/cli/bench_command.h"
 #include "experiments/cli/collide_command.h"
+#include "experiments/cli/list_planners_command.h"
 #include "experiments/cli/run_command.h"
+#include "experiments/cli/show_defaults_command.h"
 #include "experiments/cli/verify_command.h"
 #include "experiments/report/figures.h"
 #include "experiments/report/ompl_export.h"
@@ -15,7 +17,6 @@
 #include "experiments/report/reproduction.h"
 #include "experiments/runner/experiment.h"
 #include "experiments/runner/merge.h"
-#include "experiments/scenario/scenario_keys.h"
 
 namespace {
 
@@ -209,7 +210,7 @@ void add_listings(CLI::App& app) {
     replan::experiments::list_planners(std::cout);
   });
   app.add_subcommand("show-defaults", "Print every scenario key with its default and meaning")->callback([] {
-    replan::experiments::print_scenario_defaults(std::cout);
+    replan::experiments::show_defaults(std::cout);
   });
 }
 

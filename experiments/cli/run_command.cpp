@@ -66,8 +66,4 @@ void run_run(const RunCommandOptions& options, std::ostream& out) {
   write_json(record, out);
 }
 
-void list_planners(std::ostream& out) {
-  for (const std::string& name : planners::planner_names()) out << name << '\n';
-}
-
 }  // namespace replan::experiments

@@ -21,7 +21,4 @@ struct RunCommandOptions {
 // Throws ScenarioError, MapError or std::runtime_error with a message for the user.
 void run_run(const RunCommandOptions& options, std::ostream& out);
 
-// `replan list-planners`: the registered names, one a line.
-void list_planners(std::ostream& out);
-
 }  // namespace replan::experiments

@@ -6,7 +6,6 @@
 
 #include <filesystem>
 #include <functional>
-#include <iosfwd>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -54,9 +53,5 @@ std::optional<ScenarioConflict> find_conflict(const Scenario& scenario);
 
 // A value as written in a scenario file: 30, 0.05, "dynamic", true.
 std::string to_toml(const ScenarioValue& value);
-
-// An annotated scenario file holding every key at its default, which reads back as
-// Scenario{}: the meaning of each key as a comment, then `key = default`.
-void print_scenario_defaults(std::ostream& out);
 
 }  // namespace replan::experiments

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "experiments/cli/show_defaults_command.h"
 #include "experiments/scenario/moving_positions_reader.h"
 #include "experiments/scenario/scenario.h"
 #include "experiments/scenario/scenario_error.h"
@@ -215,7 +216,7 @@ TEST_CASE("every key lands in its own field", "[scenario]") {
 
 TEST_CASE("the printed defaults read back as the default scenario", "[scenario]") {
   std::ostringstream printed;
-  replan::experiments::print_scenario_defaults(printed);
+  replan::experiments::show_defaults(printed);
   const std::string text = printed.str();
   const fs::path file = fs::temp_directory_path() / "replan_scenario_reader_test_defaults.toml";
   std::ofstream(file) << text;
