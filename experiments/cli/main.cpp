@@ -14,7 +14,9 @@
 #include "experiments/cli/conform_command.h"
 #include "experiments/cli/data_paths.h"
 #include "experiments/cli/describe_command.h"
+#include "experiments/cli/list_planners_command.h"
 #include "experiments/cli/run_command.h"
+#include "experiments/cli/show_defaults_command.h"
 #include "experiments/cli/verify_command.h"
 #include "experiments/report/figures.h"
 #include "experiments/report/ompl_export.h"
@@ -24,7 +26,6 @@
 #include "experiments/runner/experiment.h"
 #include "experiments/runner/experiment_manifest.h"
 #include "experiments/runner/merge.h"
-#include "experiments/scenario/scenario_keys.h"
 #include "geometry/base/number_text.h"
 #include "geometry/base/parse_decimal.h"
 #include "planners/catalogue/plugin_loader.h"
@@ -302,7 +303,7 @@ void add_listings(CLI::App& app) {
     replan::experiments::list_planners(std::cout);
   });
   app.add_subcommand("show-defaults", "Print every scenario key with its default and meaning")->callback([] {
-    replan::experiments::print_scenario_defaults(std::cout);
+    replan::experiments::show_defaults(std::cout);
   });
 }
 

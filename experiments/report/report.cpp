@@ -45,7 +45,7 @@ const std::vector<ColumnEntry>& summary_file_dictionary() {
 void write_report(const ReportOptions& options) {
   namespace fs = std::filesystem;
   const fs::path runs_file = options.folder / "runs.csv";
-  const Summary summary = summarize(read_runs_file(runs_file), options.reference);
+  const Summary summary = summarize(read_run_results(runs_file), options.reference);
   write_summary_csv(summary, options.folder / "summary.csv");
   write_column_dictionary(
       options.folder,
