@@ -163,7 +163,7 @@ add_test(NAME cli_plugin_on_path COMMAND ${CMAKE_COMMAND} -E env REPLAN_PLUGIN_P
 set_tests_properties(cli_plugin_on_path PROPERTIES PASS_REGULAR_EXPRESSION "^straight-line: drives straight")
 add_test(NAME cli_plugin_runs COMMAND replan --plugin $<TARGET_FILE:replan_example_plugin> run
          data/scenarios/static-map1.toml --planner straight-line WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli_plugin_runs PROPERTIES PASS_REGULAR_EXPRESSION "\"planner\": \"straight-line\"")
+set_tests_properties(cli_plugin_runs PROPERTIES PASS_REGULAR_EXPRESSION "\"planner\": ?\"straight-line\"")
 add_test(NAME cli_describe_multistage COMMAND replan describe multistage)
 set_tests_properties(cli_describe_multistage PROPERTIES PASS_REGULAR_EXPRESSION "vicinity = 40.*restart_seconds = 1")
 add_cli_failure(describe_misspelt "no planner named 'mutlistage'; did you mean 'multistage'\\?" describe mutlistage)

@@ -26,9 +26,9 @@ trace=$out_dir/replay-trace.csv
 # Run 2 of dynamic-map1 with rrt-connect touches a moving obstacle early on.
 record=$("$replan" run "$source_dir/data/scenarios/dynamic-map1.toml" --planner rrt-connect --run 2 \
   --html "$page" --trace "$trace")
-contacts=$(sed -n 's/.*"contacts": \([0-9]*\).*/\1/p' <<<"$record")
+contacts=$(sed -n 's/.*"contacts": *\([0-9]*\).*/\1/p' <<<"$record")
 [ "${contacts:-0}" -gt 0 ] || fail "the run no longer has a contact; choose another: $record"
-first_contact_time=$(sed -n 's/.*"first_contact_time": \([0-9.e-]*\).*/\1/p' <<<"$record")
+first_contact_time=$(sed -n 's/.*"first_contact_time": *\([0-9.e-]*\).*/\1/p' <<<"$record")
 # A contact found during tick k (over [(k-1) dt, k dt], dt = 0.05 s by default) shows from tick k on.
 contact_tick=$(awk -v t="$first_contact_time" 'BEGIN { k = t / 0.05; print (k == int(k)) ? k : int(k) + 1 }')
 
