@@ -11,6 +11,7 @@
 #include "experiments/sim/tick_trace.h"
 #include "experiments/sim/wall_clock_overrun.h"
 #include "experiments/sim/world.h"
+#include "geometry/base/fnv1a.h"
 #include "geometry/base/number_text.h"
 #include "geometry/collision/map_collision_checker.h"
 #include "geometry/maps/map_reader.h"
@@ -69,13 +70,6 @@ std::vector<Square> moving_starts(const Scenario& scenario, const geometry::Map&
   return complete_starts(map, std::move(given), placement, random);
 }
 
-// FNV-1a: std::hash differs between standard libraries, and streams must not.
-std::uint64_t name_key(std::string_view name) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (const char c : name) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ULL;
-  return hash;
-}
-
 }  // namespace
 
 RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescription& planner, int run,
@@ -89,7 +83,7 @@ RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescript
 
   geometry::LookupCounter lookups;
   const std::unique_ptr<planners::Planner> planning =
-      planners::make_planner(planner, Random::stream({scenario.seed, run_key, planner_stream, name_key(planner.name)}),
+      planners::make_planner(planner, Random::stream({scenario.seed, run_key, planner_stream, fnv1a(planner.name)}),
                              lookups, parameters, scenario.nearest_neighbors);
 
   RunRecord record;

@@ -3,12 +3,10 @@
 #include <dlfcn.h>
 
 #include <algorithm>
-#include <cstdint>
-#include <cstdio>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 
+#include "geometry/base/fnv1a.h"
 #include "planners/catalogue/planner_catalogue.h"
 #include "planners/catalogue/plugin.h"
 
@@ -128,17 +126,9 @@ std::vector<std::string> plugin_planner_names() {
 }
 
 std::string file_content_hash(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot be read");
-  // FNV-1a, 64 bits (the offset basis and prime of its specification).
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (std::istreambuf_iterator<char> byte(in), end; byte != end; ++byte) {
-    hash ^= static_cast<unsigned char>(*byte);
-    hash *= 0x100000001b3ULL;
-  }
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
-  return std::string("fnv1a64:") + text;
+  const std::optional<std::string> fingerprint = file_fingerprint(file);
+  if (!fingerprint) throw std::runtime_error(file.string() + ": cannot be read");
+  return *fingerprint;
 }
 
 }  // namespace replan::planners
