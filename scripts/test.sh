@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Builds replan and runs every test: the layout check, the warnings-as-errors build and
-# its tests, then the same tests under AddressSanitizer and UndefinedBehaviorSanitizer.
+# its tests, then the same tests under AddressSanitizer and UndefinedBehaviorSanitizer
+# (but for the `integration` ones, which check scripts around the program: the install
+# package and the Slurm recipe, run once, on the release build).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -17,4 +19,4 @@ echo "== the tests under ASan and UBSan"
 "$root/scripts/build.sh" "$root/build/test-sanitize" -DREPLAN_WERROR=ON -DREPLAN_SANITIZE=ON \
   -DREPLAN_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir "$root/build/test-sanitize" --output-on-failure -j"$(nproc)"
+  ctest --test-dir "$root/build/test-sanitize" --output-on-failure -j"$(nproc)" --label-exclude integration

@@ -169,11 +169,11 @@ set_tests_properties(cli_describe_multistage PROPERTIES PASS_REGULAR_EXPRESSION 
 add_cli_failure(describe_misspelt "no planner named 'mutlistage'; did you mean 'multistage'\\?" describe mutlistage)
 # Install into a fresh prefix, build the example against it alone, and use it there.
 add_test(NAME install_and_plugin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(install_and_plugin PROPERTIES TIMEOUT 900)
+set_tests_properties(install_and_plugin PROPERTIES TIMEOUT 900 LABELS integration)
 # The Slurm recipe of experiments/slurm/ on a single-node Slurm the script starts; it
 # starts daemons, so it runs alone, and only as root (skipped otherwise).
 add_test(NAME slurm_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(slurm_array PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+set_tests_properties(slurm_array PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE SKIP_RETURN_CODE 77 LABELS integration)
 # The replay page in headless Chromium (Debian's chromium, from scripts/install-deps.sh);
 # skipped, saying so, where it is not installed.
 add_test(NAME browser_replay_page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/view_test.sh $<TARGET_FILE:replan>
