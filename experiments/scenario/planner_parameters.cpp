@@ -50,8 +50,9 @@ planners::ParameterValues resolve_planner_parameters(const Scenario& scenario,
   const auto settings = scenario.planner_parameters.find(planner.name);
   if (settings == scenario.planner_parameters.end()) return values;
   for (const auto& [name, setting] : settings->second) {
+    // An init-capture: clang 14 (the fuzz build) cannot capture a structured binding.
     const auto declaration = std::find_if(planner.parameters.begin(), planner.parameters.end(),
-                                          [&name](const auto& candidate) { return candidate.name == name; });
+                                          [&wanted = name](const auto& candidate) { return candidate.name == wanted; });
     if (declaration == planner.parameters.end()) {
       throw ScenarioError(scenario.source.string(), setting.line,
                           "planner '" + planner.name + "' has no parameter '" + name + "'");
