@@ -13,6 +13,7 @@ packages=(
   libbenchmark-dev                   # benchmarks
   libompl-dev ompl-demos             # OMPL's planners to compare with; its benchmark statistics script
   clang-format                       # the layout check
+  clang-14 libfuzzer-14-dev          # the fuzz targets (scripts/fuzz.sh): libFuzzer needs clang
   gnuplot-nox                        # the figures (svg and pdfcairo terminals)
   texlive-latex-base texlive-latex-recommended lmodern # the paper: pdflatex, booktabs, caption, microtype
   poppler-utils                      # pdftotext: the paper's test reads it back

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds replan and runs every test: the layout check, the warnings-as-errors build and
-# its tests, then the same tests under AddressSanitizer and UndefinedBehaviorSanitizer.
+# its tests, then the same tests under AddressSanitizer and UndefinedBehaviorSanitizer,
+# then a short run of every fuzz target (scripts/fuzz.sh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -18,3 +19,6 @@ echo "== the tests under ASan and UBSan"
   -DREPLAN_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build/test-sanitize" --output-on-failure -j"$(nproc)"
+
+echo "== fuzzing"
+"$root/scripts/fuzz.sh" 10
