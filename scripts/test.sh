@@ -21,4 +21,6 @@ ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build/test-sanitize" --output-on-failure -j"$(nproc)"
 
 echo "== fuzzing"
-"$root/scripts/fuzz.sh" 10
+# 8 s a target: with the clang build (about 4 minutes of 2 cores from cold) the step stays
+# under 6 minutes; long runs are scripts/fuzz.sh with more seconds.
+"$root/scripts/fuzz.sh" 8
