@@ -2,7 +2,8 @@
 # Builds replan and runs every test: the layout check, the warnings-as-errors build and
 # its tests, then the same tests under AddressSanitizer and UndefinedBehaviorSanitizer
 # (but for the `integration` ones, which check scripts around the program: the install
-# package and the Slurm recipe, run once, on the release build).
+# package and the Slurm recipe, run once, on the release build), then a short run of
+# every fuzz target (scripts/fuzz.sh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -20,3 +21,8 @@ echo "== the tests under ASan and UBSan"
   -DREPLAN_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build/test-sanitize" --output-on-failure -j"$(nproc)" --label-exclude integration
+
+echo "== fuzzing"
+# 8 s a target: with the clang build (about 4 minutes of 2 cores from cold) the step stays
+# under 6 minutes; long runs are scripts/fuzz.sh with more seconds.
+"$root/scripts/fuzz.sh" 8
