@@ -21,12 +21,7 @@
 #include "geometry/nearest/logarithmic_nearest.h"
 #include "geometry/nearest/nearest_neighbors.h"
 
-using replan::geometry::LogarithmicNearest;
-using replan::geometry::LookupCounter;
-using replan::geometry::make_nearest_neighbors;
-using replan::geometry::NearestNeighbors;
-using replan::geometry::NearestNeighborsKind;
-using replan::geometry::Point;
+using namespace replan::geometry;
 
 namespace {
 

@@ -17,11 +17,7 @@
 
 namespace {
 
-using replan::geometry::MovingBox;
-using replan::geometry::Point;
-using replan::geometry::Segment;
-using replan::geometry::swept_contact;
-using replan::geometry::TickInterval;
+using namespace replan::geometry;
 
 constexpr double robot_half_size = 5;
 

@@ -13,15 +13,8 @@
 #include "support/exact_oracle.h"
 #include "support/test_files.h"
 
-using replan::experiments::check_conformance;
-using replan::experiments::ConformanceResult;
-using replan::experiments::OfferedPath;
-using replan::planners::Budget;
-using replan::planners::Path;
-using replan::planners::Planner;
-using replan::planners::PlannerDescription;
-using replan::planners::PlannerSetup;
-using replan::planners::PlanningContext;
+using namespace replan::experiments;
+using namespace replan::planners;
 using replan::test_support::source;
 
 namespace {

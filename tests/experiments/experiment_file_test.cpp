@@ -12,10 +12,7 @@
 #include "experiments/scenario/scenario_error.h"
 
 namespace fs = std::filesystem;
-using replan::experiments::ExperimentOptions;
-using replan::experiments::ProgressLine;
-using replan::experiments::read_experiment_file;
-using replan::experiments::ScenarioError;
+using namespace replan::experiments;
 
 namespace {
 

@@ -16,9 +16,7 @@
 
 namespace fs = std::filesystem;
 using replan::experiments::Summary;
-using replan::test_support::contents;
-using replan::test_support::fresh_folder;
-using replan::test_support::source;
+using namespace replan::test_support;
 
 namespace {
 

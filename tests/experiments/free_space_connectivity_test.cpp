@@ -11,11 +11,7 @@ namespace {
 
 using replan::Random;
 using replan::experiments::free_space_connects;
-using replan::geometry::Box;
-using replan::geometry::Map;
-using replan::geometry::ObstacleId;
-using replan::geometry::ObstacleKind;
-using replan::geometry::Point;
+using namespace replan::geometry;
 
 Map room_with(double size, double robot_half_size, const std::vector<Box>& boxes) {
   Map map;

@@ -13,11 +13,7 @@
 #include "support/run_rows.h"
 
 namespace fs = std::filesystem;
-using replan::experiments::ExperimentOptions;
-using replan::experiments::merge_folders;
-using replan::experiments::parse_shard;
-using replan::experiments::ProgressLine;
-using replan::experiments::read_runs_file;
+using namespace replan::experiments;
 
 namespace {
 

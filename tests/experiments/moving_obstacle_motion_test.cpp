@@ -18,15 +18,8 @@
 #include "support/exact_oracle.h"
 
 using replan::Random;
-using replan::experiments::complete_starts;
-using replan::experiments::MovingObstacleMotion;
-using replan::experiments::Square;
-using replan::experiments::StartPlacement;
-using replan::geometry::Box;
-using replan::geometry::Map;
-using replan::geometry::Obstacle;
-using replan::geometry::ObstacleKind;
-using replan::geometry::Point;
+using namespace replan::experiments;
+using namespace replan::geometry;
 
 namespace {
 

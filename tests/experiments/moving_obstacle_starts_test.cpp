@@ -9,11 +9,8 @@
 namespace {
 
 using replan::Random;
-using replan::experiments::complete_starts;
-using replan::experiments::Square;
-using replan::experiments::StartPlacement;
-using replan::geometry::Map;
-using replan::geometry::ObstacleKind;
+using namespace replan::experiments;
+using namespace replan::geometry;
 
 // A room [0, 100]^2 with a block at [40, 60]^2; the robot at (10, 10), half-size 1.
 Map room() {

@@ -4,10 +4,7 @@
 
 #include "experiments/scenario/scenario_error.h"
 
-using replan::experiments::check_planner_names;
-using replan::experiments::resolve_planner_parameters;
-using replan::experiments::Scenario;
-using replan::experiments::ScenarioError;
+using namespace replan::experiments;
 using replan::planners::PlannerDescription;
 
 namespace {

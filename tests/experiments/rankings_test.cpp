@@ -14,9 +14,7 @@
 #include "support/test_files.h"
 
 namespace fs = std::filesystem;
-using replan::experiments::RankedMeasure;
-using replan::experiments::RankedPair;
-using replan::experiments::RankingComparison;
+using namespace replan::experiments;
 using replan::test_support::source;
 
 namespace {

@@ -13,12 +13,8 @@
 #include "support/test_files.h"
 
 namespace fs = std::filesystem;
-using replan::experiments::PlannerSummary;
-using replan::experiments::read_run_results;
-using replan::experiments::summarize;
-using replan::experiments::Summary;
-using replan::test_support::contents;
-using replan::test_support::source;
+using namespace replan::experiments;
+using namespace replan::test_support;
 
 namespace {
 

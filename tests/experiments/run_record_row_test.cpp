@@ -17,12 +17,7 @@
 #include "support/test_files.h"
 
 namespace fs = std::filesystem;
-using replan::experiments::parse_run_record;
-using replan::experiments::parse_run_result;
-using replan::experiments::RowText;
-using replan::experiments::RunRecord;
-using replan::experiments::RunResult;
-using replan::experiments::RunStatus;
+using namespace replan::experiments;
 
 namespace {
 

@@ -9,12 +9,7 @@
 #include "planners/catalogue/planner_catalogue.h"
 #include "support/test_files.h"
 
-using replan::experiments::Environment;
-using replan::experiments::RunOutputs;
-using replan::experiments::RunRecord;
-using replan::experiments::RunReplay;
-using replan::experiments::Scenario;
-using replan::experiments::simulate_run;
+using namespace replan::experiments;
 using replan::test_support::source;
 
 namespace {

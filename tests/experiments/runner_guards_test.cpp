@@ -14,11 +14,8 @@
 #include "support/misbehaving_planners.h"
 
 namespace fs = std::filesystem;
-using replan::experiments::PlannedRun;
-using replan::experiments::RunGuards;
-using replan::experiments::RunsFileWriter;
-using replan::testing::misbehaving_planner;
-using replan::testing::Misbehaviour;
+using namespace replan::experiments;
+using namespace replan::testing;
 
 namespace {
 

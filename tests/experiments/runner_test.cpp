@@ -18,12 +18,7 @@
 #include "support/test_files.h"
 
 namespace fs = std::filesystem;
-using replan::experiments::ExperimentOptions;
-using replan::experiments::ExperimentOutcome;
-using replan::experiments::ProgressLine;
-using replan::experiments::read_manifest;
-using replan::experiments::read_runs_file;
-using replan::experiments::RunsFileWriter;
+using namespace replan::experiments;
 using replan::test_support::contents;
 
 namespace {

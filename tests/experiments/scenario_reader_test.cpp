@@ -18,15 +18,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using replan::experiments::ClockMode;
-using replan::experiments::Environment;
-using replan::experiments::MovingObstaclePosition;
-using replan::experiments::ParameterSetting;
-using replan::experiments::read_scenarios;
-using replan::experiments::Scenario;
-using replan::experiments::scenario_keys;
-using replan::experiments::ScenarioError;
-using replan::experiments::ScenarioKey;
+using namespace replan::experiments;
 using replan::geometry::NearestNeighborsKind;
 
 const fs::path source_dir = REPLAN_SOURCE_DIR;

@@ -8,20 +8,9 @@
 #include "planners/rrt/rrt_connect.h"
 #include "support/test_files.h"
 
-using replan::experiments::ClockMode;
-using replan::experiments::Environment;
-using replan::experiments::RunOutputs;
-using replan::experiments::RunRecord;
-using replan::experiments::Scenario;
-using replan::experiments::simulate_run;
-using replan::geometry::Box;
-using replan::geometry::Point;
-using replan::planners::Budget;
-using replan::planners::Path;
-using replan::planners::Planner;
-using replan::planners::PlannerDescription;
-using replan::planners::PlannerSetup;
-using replan::planners::PlanningContext;
+using namespace replan::experiments;
+using namespace replan::geometry;
+using namespace replan::planners;
 
 using replan::test_support::source;
 

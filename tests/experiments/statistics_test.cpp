@@ -6,12 +6,7 @@
 
 #include "geometry/base/random.h"
 
-using replan::experiments::bootstrap_mean_interval;
-using replan::experiments::BootstrapSettings;
-using replan::experiments::mean;
-using replan::experiments::median;
-using replan::experiments::sample_std;
-using replan::experiments::wilcoxon_signed_rank;
+using namespace replan::experiments;
 
 // Expected values are computed by hand; those marked "python3" were computed with an
 // independent Python transcription of the textbook formulas (and, for the bootstrap, of

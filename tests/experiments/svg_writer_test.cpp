@@ -19,11 +19,8 @@
 
 namespace {
 
-using replan::experiments::RunPicture;
-using replan::experiments::simplify_polyline;
-using replan::geometry::Map;
-using replan::geometry::ObstacleKind;
-using replan::geometry::Point;
+using namespace replan::experiments;
+using namespace replan::geometry;
 
 struct XmlElement {
   std::string name;

@@ -6,13 +6,8 @@
 #include "experiments/sim/square.h"
 #include "geometry/maps/map_reader.h"
 
-using replan::experiments::drive;
-using replan::experiments::Environment;
-using replan::experiments::Scenario;
-using replan::experiments::Square;
-using replan::experiments::World;
-using replan::geometry::Box;
-using replan::geometry::Point;
+using namespace replan::experiments;
+using namespace replan::geometry;
 
 namespace {
 

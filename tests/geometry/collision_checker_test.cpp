@@ -12,14 +12,7 @@
 #include "support/segment_cases.h"
 #include "support/test_scale.h"
 
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::geometry::Map;
-using replan::geometry::Obstacle;
-using replan::geometry::ObstacleKind;
-using replan::geometry::ObstacleScope;
-using replan::geometry::Point;
-using replan::geometry::Segment;
+using namespace replan::geometry;
 
 namespace {
 

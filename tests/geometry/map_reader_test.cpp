@@ -22,14 +22,7 @@
 
 namespace {
 
-using replan::geometry::Box;
-using replan::geometry::Map;
-using replan::geometry::MapError;
-using replan::geometry::MapReadOptions;
-using replan::geometry::Obstacle;
-using replan::geometry::ObstacleKind;
-using replan::geometry::OccupancyGrid;
-using replan::geometry::Point;
+using namespace replan::geometry;
 
 std::filesystem::path test_map(const std::string& name) {
   return std::filesystem::path(REPLAN_SOURCE_DIR) / "tests" / "data" / "maps" / name;

@@ -20,16 +20,7 @@
 #include "geometry/nearest/logarithmic_nearest.h"
 #include "geometry/nearest/nearest_neighbors.h"
 
-using replan::geometry::BruteForceNearest;
-using replan::geometry::KdTreeNearest;
-using replan::geometry::LogarithmicNearest;
-using replan::geometry::LookupCounter;
-using replan::geometry::make_nearest_neighbors;
-using replan::geometry::NearestNeighbors;
-using replan::geometry::NearestNeighborsKind;
-using replan::geometry::parse_nearest_neighbors_kind;
-using replan::geometry::Point;
-using replan::geometry::to_string;
+using namespace replan::geometry;
 
 namespace {
 

@@ -14,12 +14,7 @@
 #include "support/segment_cases.h"
 #include "support/test_scale.h"
 
-using replan::geometry::Box;
-using replan::geometry::Map;
-using replan::geometry::map_boundary_id;
-using replan::geometry::ObstacleKind;
-using replan::geometry::PenetrationChecker;
-using replan::geometry::Segment;
+using namespace replan::geometry;
 
 namespace {
 

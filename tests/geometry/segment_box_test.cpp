@@ -5,11 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-using replan::geometry::Box;
-using replan::geometry::distance;
-using replan::geometry::exit_parameter;
-using replan::geometry::Point;
-using replan::geometry::Segment;
+using namespace replan::geometry;
 
 TEST_CASE("exit_parameter: where a segment leaves a box", "[segment-box]") {
   const Box box{{-1, -1}, {5, 1}};

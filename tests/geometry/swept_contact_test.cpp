@@ -18,14 +18,8 @@
 #include "support/swept_oracle.h"
 #include "support/test_scale.h"
 
-using replan::geometry::Box;
-using replan::geometry::MovingBox;
-using replan::geometry::Point;
-using replan::geometry::Segment;
-using replan::geometry::swept_contact;
-using replan::geometry::TickInterval;
-using replan::testing::SweptCase;
-using replan::testing::SweptOracle;
+using namespace replan::geometry;
+using namespace replan::testing;
 
 namespace {
 

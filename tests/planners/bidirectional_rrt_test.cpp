@@ -6,17 +6,8 @@
 #include "planners/core/path.h"
 
 using replan::Random;
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::geometry::LookupCounter;
-using replan::geometry::NearestNeighborsKind;
-using replan::geometry::Obstacle;
-using replan::geometry::Point;
-using replan::planners::BidirectionalRrt;
-using replan::planners::extend;
-using replan::planners::ExtendResult;
-using replan::planners::Path;
-using replan::planners::RrtTree;
+using namespace replan::geometry;
+using namespace replan::planners;
 
 namespace {
 

@@ -7,22 +7,9 @@
 #include "support/exact_oracle.h"
 
 using replan::Random;
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::geometry::LookupCounter;
-using replan::geometry::NearestNeighborsKind;
-using replan::geometry::Obstacle;
-using replan::geometry::ObstacleId;
-using replan::geometry::Point;
-using replan::geometry::Segment;
-using replan::planners::BranchTrimmer;
-using replan::planners::changed_obstacle_boxes;
-using replan::planners::MovedObstacle;
-using replan::planners::RrtTree;
-using replan::planners::WorldChanges;
-using replan::testing::exact_entry;
-using replan::testing::exact_inflate;
-using replan::testing::ExactBox;
+using namespace replan::geometry;
+using namespace replan::planners;
+using namespace replan::testing;
 
 namespace {
 

@@ -14,17 +14,8 @@
 #include "support/test_files.h"
 
 using replan::Random;
-using replan::geometry::Box;
-using replan::geometry::Map;
-using replan::geometry::Obstacle;
-using replan::geometry::Point;
-using replan::planners::Budget;
-using replan::planners::drrt_adv_description;
-using replan::planners::drrt_noadv_description;
-using replan::planners::Path;
-using replan::planners::PlannerDescription;
-using replan::planners::PlanningContext;
-using replan::planners::WorldChanges;
+using namespace replan::geometry;
+using namespace replan::planners;
 using replan::testing::plan_until_path;
 
 using replan::test_support::source;

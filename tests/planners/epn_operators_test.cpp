@@ -7,18 +7,8 @@
 #include "support/exact_oracle.h"
 
 using replan::Random;
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::geometry::Map;
-using replan::geometry::Obstacle;
-using replan::geometry::Point;
-using replan::planners::can_apply;
-using replan::planners::EpnEvaluator;
-using replan::planners::EpnOperator;
-using replan::planners::EpnOperatorSettings;
-using replan::planners::EpnOperatorTools;
-using replan::planners::EpnPath;
-using replan::planners::EpnWeights;
+using namespace replan::geometry;
+using namespace replan::planners;
 using replan::testing::ExactWorld;
 
 namespace {

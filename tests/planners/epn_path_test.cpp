@@ -3,15 +3,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::geometry::Obstacle;
-using replan::geometry::Point;
-using replan::planners::EpnEvaluator;
-using replan::planners::EpnPath;
-using replan::planners::EpnSegmentMemo;
-using replan::planners::EpnWeights;
-using replan::planners::is_better;
+using namespace replan::geometry;
+using namespace replan::planners;
 
 namespace {
 

@@ -4,19 +4,8 @@
 #include <numeric>
 
 using replan::Random;
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::geometry::Obstacle;
-using replan::geometry::Point;
-using replan::planners::epn_operators;
-using replan::planners::EpnAdaptation;
-using replan::planners::EpnEvaluator;
-using replan::planners::EpnOperator;
-using replan::planners::EpnPath;
-using replan::planners::EpnPopulation;
-using replan::planners::EpnPopulationSettings;
-using replan::planners::EpnWeights;
-using replan::planners::OperatorProbabilities;
+using namespace replan::geometry;
+using namespace replan::planners;
 
 namespace {
 

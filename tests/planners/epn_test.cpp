@@ -15,12 +15,7 @@
 
 using replan::Random;
 using replan::geometry::Point;
-using replan::planners::Budget;
-using replan::planners::epn_description;
-using replan::planners::EpnNavigator;
-using replan::planners::Path;
-using replan::planners::PlanningContext;
-using replan::planners::WorldChanges;
+using namespace replan::planners;
 
 namespace {
 

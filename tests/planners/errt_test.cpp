@@ -10,17 +10,9 @@
 #include "support/fixed_problem.h"
 #include "support/planner_harness.h"
 
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::geometry::LookupCounter;
-using replan::geometry::Obstacle;
-using replan::geometry::Point;
-using replan::planners::Errt;
-using replan::planners::errt_description;
-using replan::planners::PlanningContext;
-using replan::planners::WorldChanges;
-using replan::testing::make_planner;
-using replan::testing::plan_until_path;
+using namespace replan::geometry;
+using namespace replan::planners;
+using namespace replan::testing;
 
 namespace {
 

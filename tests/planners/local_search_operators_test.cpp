@@ -11,14 +11,8 @@
 #include "support/segment_cases.h"
 
 using replan::Random;
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::geometry::make_collision_checker;
-using replan::geometry::Map;
-using replan::geometry::Obstacle;
-using replan::geometry::Point;
-using replan::planners::try_arc;
-using replan::planners::try_mutation;
+using namespace replan::geometry;
+using namespace replan::planners;
 using replan::testing::ExactWorld;
 
 namespace {

@@ -19,25 +19,8 @@
 #include "support/test_files.h"
 
 using replan::Random;
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::geometry::LookupCounter;
-using replan::geometry::NearestNeighborsKind;
-using replan::geometry::ObstacleId;
-using replan::geometry::Point;
-using replan::geometry::Segment;
-using replan::planners::Budget;
-using replan::planners::Forest;
-using replan::planners::graft_subtree;
-using replan::planners::GraftedNode;
-using replan::planners::MovedObstacle;
-using replan::planners::MpRrt;
-using replan::planners::ParameterValues;
-using replan::planners::Path;
-using replan::planners::PlannerDescription;
-using replan::planners::PlanningContext;
-using replan::planners::RrtTree;
-using replan::planners::WorldChanges;
+using namespace replan::geometry;
+using namespace replan::planners;
 
 using replan::test_support::source;
 

@@ -13,17 +13,8 @@
 #include "support/test_files.h"
 
 using replan::Random;
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::geometry::LookupCounter;
-using replan::geometry::Obstacle;
-using replan::geometry::Point;
-using replan::planners::Budget;
-using replan::planners::multistage_description;
-using replan::planners::ParameterValues;
-using replan::planners::Planner;
-using replan::planners::PlanningContext;
-using replan::planners::WorldChanges;
+using namespace replan::geometry;
+using namespace replan::planners;
 
 using replan::test_support::source;
 

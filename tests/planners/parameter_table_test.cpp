@@ -6,10 +6,7 @@
 #include "planners/catalogue/make_planner.h"
 #include "planners/core/parameter_check.h"
 
-using replan::planners::checked_parameters;
-using replan::planners::ParameterDeclaration;
-using replan::planners::ParameterTable;
-using replan::planners::PlannerDescription;
+using namespace replan::planners;
 
 namespace {
 

@@ -2,10 +2,7 @@
 
 #include <catch2/catch.hpp>
 
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::geometry::Obstacle;
-using replan::geometry::Point;
+using namespace replan::geometry;
 using replan::planners::Path;
 
 TEST_CASE("a path advances by distance, landing exactly on waypoints", "[path]") {

@@ -2,12 +2,8 @@
 
 #include <catch2/catch.hpp>
 
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::geometry::Obstacle;
-using replan::geometry::Point;
-using replan::planners::Path;
-using replan::planners::post_process;
+using namespace replan::geometry;
+using namespace replan::planners;
 
 TEST_CASE("postProcess straightens a zig-zag in free space", "[post-process]") {
   const CollisionChecker empty(Box{{0, 0}, {100, 100}}, 1);

@@ -11,22 +11,9 @@
 #include "support/planner_harness.h"
 
 using replan::Random;
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::geometry::LookupCounter;
-using replan::geometry::Point;
-using replan::planners::BiasPopulation;
-using replan::planners::BranchCountingKdTree;
-using replan::planners::BranchCounts;
-using replan::planners::Budget;
-using replan::planners::PlanningContext;
-using replan::planners::PopulationSettings;
-using replan::planners::Ret;
-using replan::planners::ret_description;
-using replan::planners::SamplingBias;
-using replan::planners::WorldChanges;
-using replan::testing::plan_until_path;
-using replan::testing::planner_as;
+using namespace replan::geometry;
+using namespace replan::planners;
+using namespace replan::testing;
 
 namespace {
 

@@ -12,19 +12,9 @@
 #include "support/fixed_problem.h"
 #include "support/planner_harness.h"
 
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::geometry::LookupCounter;
-using replan::geometry::Obstacle;
-using replan::geometry::Point;
-using replan::planners::PlanningContext;
-using replan::planners::retraction_margin;
-using replan::planners::retraction_path;
-using replan::planners::retraction_rrt_description;
-using replan::planners::rrt_description;
-using replan::planners::WorldChanges;
-using replan::testing::make_planner;
-using replan::testing::plan_until_path;
+using namespace replan::geometry;
+using namespace replan::planners;
+using namespace replan::testing;
 
 TEST_CASE("rrrt finds certified paths on both thesis maps", "[rrrt]") {
   for (const std::string map : {"data/maps/office.rmap", "data/maps/800.rmap"}) {

@@ -8,12 +8,8 @@
 #include "support/planner_harness.h"
 
 using replan::Random;
-using replan::geometry::Box;
-using replan::geometry::CollisionChecker;
-using replan::planners::Budget;
-using replan::planners::PlanningContext;
-using replan::planners::rrt_epn_description;
-using replan::planners::WorldChanges;
+using namespace replan::geometry;
+using namespace replan::planners;
 
 TEST_CASE("RRT-EP/N finds certified paths on both thesis maps", "[rrt-epn]") {
   const auto planner = rrt_epn_description();

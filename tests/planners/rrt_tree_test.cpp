@@ -2,9 +2,7 @@
 
 #include <catch2/catch.hpp>
 
-using replan::geometry::LookupCounter;
-using replan::geometry::NearestNeighborsKind;
-using replan::geometry::Point;
+using namespace replan::geometry;
 using replan::planners::RrtTree;
 
 namespace {

@@ -13,10 +13,7 @@
 #include "support/fixed_problem.h"
 #include "support/planner_harness.h"
 
-using replan::planners::find_planner;
-using replan::planners::ompl_planner;
-using replan::planners::ParameterValues;
-using replan::planners::PlannerDescription;
+using namespace replan::planners;
 
 namespace {
 
