@@ -5,7 +5,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <numeric>
 #include <optional>
 #include <set>
 #include <string>
@@ -16,6 +15,7 @@
 #include "experiments/scenario/scenario_error.h"
 #include "experiments/scenario/scenario_keys.h"
 #include "experiments/scenario/toml_value.h"
+#include "planners/core/parameter_check.h"
 
 namespace replan::experiments {
 
@@ -43,35 +43,14 @@ std::string describe(const toml::node& node) {
   }
 }
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  std::iota(row.begin(), row.end(), 0);
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
-      diagonal = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
-    }
-  }
-  return row[b.size()];
-}
-
 // Names the key and, for a likely typo, the key meant.
 std::string unknown_key(std::string_view name) {
-  constexpr std::size_t typo_distance = 2;
-  const ScenarioKey* closest = nullptr;
-  std::size_t closest_distance = typo_distance + 1;
-  for (const ScenarioKey& key : scenario_keys()) {
-    const std::size_t distance = edit_distance(name, key.name);
-    if (distance < closest_distance) {
-      closest = &key;
-      closest_distance = distance;
-    }
-  }
+  std::vector<std::string> key_names;
+  for (const ScenarioKey& key : scenario_keys()) key_names.emplace_back(key.name);
   const std::string problem = "unknown key '" + std::string(name) + "'";
-  if (closest) return problem + " (did you mean '" + std::string(closest->name) + "'?)";
+  if (const auto closest = planners::closest_name(name, key_names)) {
+    return problem + " (did you mean '" + *closest + "'?)";
+  }
   return problem + " (`replan show-defaults` lists every key)";
 }
 
