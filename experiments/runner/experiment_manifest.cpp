@@ -4,12 +4,14 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "experiments/program_version.h"
 #include "experiments/runner/input_fingerprint.h"
@@ -27,6 +29,16 @@ namespace fs = std::filesystem;
 constexpr std::string_view manifest_name = "manifest.toml";
 constexpr std::string_view planners_key = "planners";
 constexpr std::string_view plugins_key = "plugins";
+
+// The text fields that say who ran an invocation, in the order the manifest writes them.
+constexpr std::array<std::pair<std::string_view, std::string ManifestInvocation::*>, 6> identity_fields{{
+    {"command", &ManifestInvocation::command},
+    {"started", &ManifestInvocation::started},
+    {"finished", &ManifestInvocation::finished},
+    {"version", &ManifestInvocation::version},
+    {"compiler", &ManifestInvocation::compiler},
+    {"machine", &ManifestInvocation::machine},
+}};
 
 std::string toml_string(std::string_view text) { return to_toml(ScenarioValue(std::string(text))); }
 
@@ -130,12 +142,7 @@ class ManifestParser {
 
   ManifestInvocation invocation(const toml::table& table) const {
     ManifestInvocation invocation;
-    invocation.command = text(table, "command");
-    invocation.started = text(table, "started");
-    invocation.finished = text(table, "finished");
-    invocation.version = text(table, "version");
-    invocation.compiler = text(table, "compiler");
-    invocation.machine = text(table, "machine");
+    for (const auto& [key, field] : identity_fields) invocation.*field = text(table, key);
     invocation.jobs = count(table, "jobs");
     invocation.shard = text(table, "shard");
     if (const toml::node* sources = table.get("sources")) {
@@ -200,12 +207,7 @@ void write_invocation(const ManifestInvocation& invocation, std::ostream& out) {
     if (!value.empty()) out << key << " = " << toml_string(value) << '\n';
   };
   const auto count = [&out](std::string_view key, std::size_t value) { out << key << " = " << value << '\n'; };
-  text("command", invocation.command);
-  text("started", invocation.started);
-  text("finished", invocation.finished);
-  text("version", invocation.version);
-  text("compiler", invocation.compiler);
-  text("machine", invocation.machine);
+  for (const auto& [key, field] : identity_fields) text(key, invocation.*field);
   if (invocation.jobs > 0) count("jobs", invocation.jobs);
   text("shard", invocation.shard);
   if (!invocation.sources.empty()) {
