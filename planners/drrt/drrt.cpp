@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cstddef>
 #include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
 
 #include "planners/core/extend.h"
 #include "planners/core/parameter_table.h"
@@ -175,20 +178,25 @@ void Drrt::publish_path() {
   path_ = Path(points_of(followed().tree, path_nodes_));
 }
 
+namespace {
+
+// The two variants differ only in when the robot drives.
+PlannerDescription drrt_description(std::string name, std::string_view drives, DrrtAdvance advance) {
+  return {std::move(name),
+          "DRRT (Ferguson et al. 2006): trims a goal-rooted tree where changes cut it and regrows it near the cuts; " +
+              std::string(drives),
+          drrt_parameter_table().declarations(), planner_factory<Drrt>(drrt_parameter_table(), advance)};
+}
+
+}  // namespace
+
 PlannerDescription drrt_adv_description() {
-  return {"drrt-adv",
-          "DRRT (Ferguson et al. 2006): trims a goal-rooted tree where changes cut it and regrows it near the cuts; "
-          "drives towards the goal while the trees are apart",
-          drrt_parameter_table().declarations(),
-          planner_factory<Drrt>(drrt_parameter_table(), DrrtAdvance::while_disconnected)};
+  return drrt_description("drrt-adv", "drives towards the goal while the trees are apart",
+                          DrrtAdvance::while_disconnected);
 }
 
 PlannerDescription drrt_noadv_description() {
-  return {"drrt-noadv",
-          "DRRT (Ferguson et al. 2006): trims a goal-rooted tree where changes cut it and regrows it near the cuts; "
-          "drives only while the trees are joined",
-          drrt_parameter_table().declarations(),
-          planner_factory<Drrt>(drrt_parameter_table(), DrrtAdvance::only_when_connected)};
+  return drrt_description("drrt-noadv", "drives only while the trees are joined", DrrtAdvance::only_when_connected);
 }
 
 }  // namespace replan::planners
