@@ -1,7 +1,5 @@
 #include "experiments/runner/merge.h"
 
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <sstream>
@@ -11,24 +9,14 @@
 #include "experiments/runner/experiment_runs_file.h"
 #include "experiments/runner/experiment_shard.h"
 #include "support/run_rows.h"
+#include "support/scratch_folder.h"
 
 namespace fs = std::filesystem;
 using namespace replan::experiments;
 
 namespace {
 
-// CTest runs test cases in parallel processes: each has a folder of its own, removed
-// when its tests end.
-const fs::path test_folder = fs::temp_directory_path() / ("replan-merge-test-" + std::to_string(::getpid()));
-const struct RemovedAtExit {
-  ~RemovedAtExit() { fs::remove_all(test_folder); }
-} removed_at_exit;
-
-fs::path fresh_folder(const std::string& name) {
-  const fs::path folder = test_folder / name;
-  fs::remove_all(folder);
-  return folder;
-}
+const replan::test_support::ScratchFolder scratch("merge-test");
 
 replan::experiments::ExperimentOutcome run_tiny(const fs::path& out, std::optional<std::string> shard = {}) {
   ExperimentOptions options;
@@ -43,10 +31,10 @@ replan::experiments::ExperimentOutcome run_tiny(const fs::path& out, std::option
 }  // namespace
 
 TEST_CASE("shards merged equal the unsharded run, row for row and in order", "[runner]") {
-  const fs::path whole = fresh_folder("whole");
-  const fs::path first = fresh_folder("shard-1");
-  const fs::path second = fresh_folder("shard-2");
-  const fs::path merged = fresh_folder("merged");
+  const fs::path whole = scratch.fresh("whole");
+  const fs::path first = scratch.fresh("shard-1");
+  const fs::path second = scratch.fresh("shard-2");
+  const fs::path merged = scratch.fresh("merged");
   run_tiny(whole);
   CHECK(run_tiny(first, "1/2").planned == 6);
   CHECK(run_tiny(second, "2/2").planned == 6);
@@ -66,7 +54,7 @@ TEST_CASE("shards merged equal the unsharded run, row for row and in order", "[r
   CHECK(manifest->invocations[2].sources.size() == 2);
 
   SECTION("a run in two folders with the same results is kept once") {
-    const fs::path again = fresh_folder("merged-again");
+    const fs::path again = scratch.fresh("merged-again");
     CHECK(merge_folders(again, {whole, first}).duplicates == 6);
     CHECK(replan::test_support::results_without_cpu_seconds(again) == expected);
   }
@@ -74,7 +62,7 @@ TEST_CASE("shards merged equal the unsharded run, row for row and in order", "[r
     auto rows = read_runs_file(first / "runs.csv");
     rows[0].values[replan::experiments::runs_file_column("ticks")] = "1";
     replan::experiments::write_runs_file(first / "runs.csv", rows);
-    const fs::path refused = fresh_folder("merged-refused");
+    const fs::path refused = scratch.fresh("merged-refused");
     CHECK_THROWS_WITH(merge_folders(refused, {whole, first}), Catch::Contains("differs") && Catch::Contains("ticks"));
     CHECK_FALSE(fs::exists(refused / "runs.csv"));
   }

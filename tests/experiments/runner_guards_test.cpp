@@ -1,5 +1,3 @@
-#include <unistd.h>
-
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
@@ -12,6 +10,7 @@
 #include "experiments/runner/experiment_runner.h"
 #include "experiments/runner/experiment_runs_file.h"
 #include "support/misbehaving_planners.h"
+#include "support/scratch_folder.h"
 
 namespace fs = std::filesystem;
 using namespace replan::experiments;
@@ -19,10 +18,7 @@ using namespace replan::testing;
 
 namespace {
 
-const fs::path test_folder = fs::temp_directory_path() / ("replan-runner-guards-test-" + std::to_string(::getpid()));
-const struct RemovedAtExit {
-  ~RemovedAtExit() { fs::remove_all(test_folder); }
-} removed_at_exit;
+const replan::test_support::ScratchFolder scratch("runner-guards-test");
 
 // Three well-behaved runs of the tiny corridor (a few milliseconds each) and one run of
 // each misbehaving planner the build can guard against.
@@ -51,7 +47,7 @@ class GuardedExperiment {
   // The rows of runs.csv by key, after running them all on `jobs` with a one-second limit.
   std::map<replan::experiments::RunKey, replan::experiments::RunRow> run(const std::string& folder_name,
                                                                          std::size_t jobs) const {
-    const fs::path folder = test_folder / folder_name;
+    const fs::path folder = scratch.root() / folder_name;
     fs::create_directories(folder);
     {
       RunsFileWriter out(folder / "runs.csv", RunsFileWriter::Existing::discard);

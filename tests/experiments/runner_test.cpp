@@ -15,6 +15,7 @@
 #include "experiments/runner/experiment_runs_file.h"
 #include "geometry/base/csv.h"
 #include "support/run_rows.h"
+#include "support/scratch_folder.h"
 #include "support/test_files.h"
 
 namespace fs = std::filesystem;
@@ -27,18 +28,7 @@ fs::path experiment(const std::string& name) {
   return fs::path(REPLAN_SOURCE_DIR) / "tests/data/experiments" / (name + ".toml");
 }
 
-// CTest runs test cases in parallel processes: each has a folder of its own, removed
-// when its tests end.
-const fs::path test_folder = fs::temp_directory_path() / ("replan-runner-test-" + std::to_string(::getpid()));
-const struct RemovedAtExit {
-  ~RemovedAtExit() { fs::remove_all(test_folder); }
-} removed_at_exit;
-
-fs::path fresh_folder(const std::string& name) {
-  const fs::path folder = test_folder / name;
-  fs::remove_all(folder);
-  return folder;
-}
+const replan::test_support::ScratchFolder scratch("runner-test");
 
 ExperimentOutcome run(const std::string& name, const fs::path& out, std::size_t jobs = 2, bool resume = true) {
   ExperimentOptions options;
@@ -74,8 +64,8 @@ void cut_after_rows(const fs::path& file, std::size_t rows) {
 }  // namespace
 
 TEST_CASE("one row per run, the same for one job as for two", "[runner]") {
-  const fs::path one_job = fresh_folder("one-job");
-  const fs::path two_jobs = fresh_folder("two-jobs");
+  const fs::path one_job = scratch.fresh("one-job");
+  const fs::path two_jobs = scratch.fresh("two-jobs");
   const ExperimentOutcome outcome = run("tiny", one_job, 1);
   run("tiny", two_jobs, 2);
   CHECK(outcome.planned == 12);
@@ -92,11 +82,11 @@ TEST_CASE("one row per run, the same for one job as for two", "[runner]") {
 }
 
 TEST_CASE("a rerun after a kill mid-row completes the file without duplicating or losing a row", "[runner]") {
-  const fs::path uninterrupted = fresh_folder("uninterrupted");
+  const fs::path uninterrupted = scratch.fresh("uninterrupted");
   run("tiny", uninterrupted);
   const auto expected = rows_of(uninterrupted);
   for (const std::size_t rows_kept : {0, 1, 5, 11}) {
-    const fs::path killed = fresh_folder("killed-" + std::to_string(rows_kept));
+    const fs::path killed = scratch.fresh("killed-" + std::to_string(rows_kept));
     run("tiny", killed);
     cut_after_rows(killed / "runs.csv", rows_kept);
     const ExperimentOutcome resumed = run("tiny", killed);
@@ -105,7 +95,7 @@ TEST_CASE("a rerun after a kill mid-row completes the file without duplicating o
     CHECK(rows_of(killed) == expected);
   }
   // Killed while the header was written.
-  const fs::path killed = fresh_folder("killed-in-header");
+  const fs::path killed = scratch.fresh("killed-in-header");
   run("tiny", killed);
   overwrite(killed / "runs.csv", contents(killed / "runs.csv").substr(0, 10));
   CHECK(run("tiny", killed).done == 12);
@@ -113,7 +103,7 @@ TEST_CASE("a rerun after a kill mid-row completes the file without duplicating o
 }
 
 TEST_CASE("a complete folder reruns nothing; --no-resume starts afresh", "[runner]") {
-  const fs::path out = fresh_folder("complete");
+  const fs::path out = scratch.fresh("complete");
   run("tiny", out);
   const auto expected = rows_of(out);
   const ExperimentOutcome again = run("tiny", out);
@@ -127,9 +117,9 @@ TEST_CASE("a complete folder reruns nothing; --no-resume starts afresh", "[runne
 }
 
 TEST_CASE("an experiment killed at a random point and rerun gives the rows of an uninterrupted one", "[runner]") {
-  const fs::path uninterrupted = fresh_folder("uninterrupted-30");
+  const fs::path uninterrupted = scratch.fresh("uninterrupted-30");
   run("walled-goal", uninterrupted);
-  const fs::path killed = fresh_folder("sigkill");
+  const fs::path killed = scratch.fresh("sigkill");
   const pid_t child = ::fork();
   REQUIRE(child >= 0);
   if (child == 0) {
@@ -156,7 +146,7 @@ TEST_CASE("an experiment killed at a random point and rerun gives the rows of an
 }
 
 TEST_CASE("a run that throws is a row with an error status", "[runner]") {
-  const fs::path out = fresh_folder("errors");
+  const fs::path out = scratch.fresh("errors");
   const ExperimentOutcome outcome = run("start-in-wall", out);
   CHECK(outcome.done == 2);
   CHECK(outcome.failures == 2);
@@ -175,7 +165,7 @@ TEST_CASE("a run that throws is a row with an error status", "[runner]") {
 }
 
 TEST_CASE("the output folder describes itself", "[runner]") {
-  const fs::path out = fresh_folder("manifest");
+  const fs::path out = scratch.fresh("manifest");
   run("tiny", out);
   auto manifest = read_manifest(out);
   REQUIRE(manifest);
@@ -217,7 +207,7 @@ TEST_CASE("the output folder describes itself", "[runner]") {
 }
 
 TEST_CASE("a folder's runs are not resumed with other settings", "[runner]") {
-  const fs::path out = fresh_folder("changed");
+  const fs::path out = scratch.fresh("changed");
   run("tiny", out);
   const std::string before = contents(out / "runs.csv");
   CHECK_THROWS_WITH(run("changed-settings", out),
@@ -226,7 +216,7 @@ TEST_CASE("a folder's runs are not resumed with other settings", "[runner]") {
 }
 
 TEST_CASE("a folder's runs are extended by an experiment asking more runs of a scenario", "[runner]") {
-  const fs::path out = fresh_folder("extended");
+  const fs::path out = scratch.fresh("extended");
   run("tiny", out);  // three runs of tiny-walled-goal
   const ExperimentOutcome extended = run("walled-goal", out);
   CHECK(extended.skipped == 3);
@@ -236,7 +226,7 @@ TEST_CASE("a folder's runs are extended by an experiment asking more runs of a s
 }
 
 TEST_CASE("one experiment at a time writes a folder", "[runner]") {
-  const fs::path out = fresh_folder("locked");
+  const fs::path out = scratch.fresh("locked");
   fs::create_directories(out);
   const RunsFileWriter first(out / "runs.csv", RunsFileWriter::Existing::keep);
   CHECK_THROWS_WITH(RunsFileWriter(out / "runs.csv", RunsFileWriter::Existing::keep), Catch::Contains("in use"));
@@ -256,7 +246,7 @@ TEST_CASE("CSV fields with commas and quotes read back; line breaks become space
 }
 
 TEST_CASE("a folder's runs are not resumed after an input file was edited", "[runner][provenance]") {
-  const fs::path inputs = fresh_folder("edited-inputs");
+  const fs::path inputs = scratch.fresh("edited-inputs");
   const fs::path out = inputs / "out";
   fs::create_directories(inputs);
   fs::copy_file(fs::path(REPLAN_SOURCE_DIR) / "tests/data/worlds/corridor.rmap", inputs / "corridor.rmap");
