@@ -57,6 +57,16 @@ void check_text_error(const std::string& text, std::size_t line, const std::stri
   check_map_error([&] { parse_text(text); }, line, problem);
 }
 
+// A checker of what `parse` refuses in a file given inline, as `data`, named `name`.
+template <typename Parse>
+auto inline_error_checker(Parse parse, std::string name) {
+  return [parse, name](const std::string& data, std::size_t line, const std::string& problem) {
+    INFO(data);
+    std::istringstream in(data);
+    check_map_error([&] { parse(in, name); }, line, problem);
+  };
+}
+
 std::vector<Box> boxes_of(const Map& map) {
   std::vector<Box> boxes;
   for (const Obstacle& obstacle : map.obstacles) boxes.push_back(obstacle.box);
@@ -301,11 +311,8 @@ TEST_CASE("PBM: malformed images", "[map_reader]") {
   check_file_error("bad_magic.pbm", 1, "bad magic number 'P2': not a PBM image (expected P1 or P4)");
   check_file_error("truncated_p1.pbm", 5, "truncated pixel data: expected 20 pixels, got 15");
   check_file_error("truncated_p4.pbm", 0, "truncated pixel data: expected 4 bytes, got 2");
-  const auto check_pbm_error = [](const std::string& data, std::size_t line, const std::string& problem) {
-    INFO(data);
-    std::istringstream in(data);
-    check_map_error([&] { replan::geometry::parse_pbm_map(in, "inline.pbm"); }, line, problem);
-  };
+  const auto check_pbm_error = inline_error_checker(
+      [](std::istream& in, const std::string& name) { replan::geometry::parse_pbm_map(in, name); }, "inline.pbm");
   check_pbm_error("P1\n0 4\n", 2, "bad dimensions: the width must be positive, got 0");
   check_pbm_error("P1\n# comment\n4 -2\n", 3, "bad dimensions: the height must be a positive integer");
   check_pbm_error("P1 4x4\n", 1, "bad dimensions: the width must be a positive integer");
@@ -332,11 +339,8 @@ TEST_CASE("MovingAI: malformed maps", "[map_reader]") {
   check_file_error("bad_row.map", 6, "row 1 has 5 cells, expected 6");
   check_file_error("bad_cell.map", 7, "unknown cell character 'X' in column 3 (expected one of . G S @ O T W)");
   check_file_error("too_few_rows.map", 7, "too few rows: expected 4, got 3");
-  const auto check_movingai_error = [](const std::string& data, std::size_t line, const std::string& problem) {
-    INFO(data);
-    std::istringstream in(data);
-    check_map_error([&] { replan::geometry::parse_movingai_map(in, "inline.map"); }, line, problem);
-  };
+  const auto check_movingai_error = inline_error_checker(
+      [](std::istream& in, const std::string& name) { replan::geometry::parse_movingai_map(in, name); }, "inline.map");
   check_movingai_error("type\n", 1, "bad header: expected 'type octile', got 'type'");
   check_movingai_error("type octile\nheight x\n", 2, "bad header: height must be a positive integer, got 'x'");
   check_movingai_error("type octile\nheight 2\nwidth 2\n", 3, "bad header: missing the 'map' line");
@@ -365,11 +369,9 @@ TEST_CASE("MovingAI: scenarios map cells to their centres", "[map_reader]") {
 }
 
 TEST_CASE("MovingAI: malformed scenarios", "[map_reader]") {
-  const auto check_scen_error = [](const std::string& data, std::size_t line, const std::string& problem) {
-    INFO(data);
-    std::istringstream in(data);
-    check_map_error([&] { replan::geometry::parse_movingai_scenarios(in, "inline.scen"); }, line, problem);
-  };
+  const auto check_scen_error = inline_error_checker(
+      [](std::istream& in, const std::string& name) { replan::geometry::parse_movingai_scenarios(in, name); },
+      "inline.scen");
   check_scen_error("", 0, "bad header: empty file, expected 'version 1'");
   check_scen_error("version 2\n", 1, "bad header: expected 'version 1', got 'version 2'");
   check_scen_error("version 1\n0\tm.map\t6\t4\t0\t0\t5\t3\n", 2,
