@@ -19,7 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-enum class Kind { real, integer, boolean, run_status };
+// planning_time is a real that an unsolved run carries as the time limit, as OMPL's
+// benchmark logs the time its planner was given when it found nothing.
+enum class Kind { real, planning_time, integer, boolean, run_status };
 
 struct Column {
   std::string ompl_name;  // as OMPL's log declares it; spaces become underscores in the database
@@ -29,13 +31,15 @@ struct Column {
 
 const std::vector<Column>& columns() {
   static const std::vector<Column> list{
-      {"time", "time_to_goal", Kind::real},
+      // OMPL's time is the planner's, its memory MB of 2^20 bytes (as its benchmark divides).
+      {"time", "planning_cpu_seconds", Kind::planning_time},
+      {"memory", "peak_rss_mib", Kind::real},
       {"solved", "success", Kind::boolean},
       {"solved without contact", "success_without_contact", Kind::boolean},
       {"collision checks", "collision_checks", Kind::integer},
       {"nearest neighbor lookups", "lookups", Kind::integer},
       {"solution length", "path_length", Kind::real},
-      {"planning cpu time", "planning_cpu_seconds", Kind::real},
+      {"time to goal", "time_to_goal", Kind::real},
       {"stalled time", "stalled_seconds", Kind::real},
       {"first contact time", "first_contact_time", Kind::real},
       {"min clearance", "min_clearance", Kind::real},
@@ -51,6 +55,7 @@ const std::vector<Column>& columns() {
 constexpr std::string_view type_name(Kind kind) {
   switch (kind) {
     case Kind::real:
+    case Kind::planning_time:
       return "REAL";
     case Kind::integer:
       return "INTEGER";
@@ -72,8 +77,11 @@ const std::vector<std::string_view>& run_statuses() {
 std::string status_index(RunStatus status) { return std::to_string(static_cast<int>(status)); }
 
 // `row` is row_of(result): the values as runs.csv writes them, empty where unmeasured.
-std::string ompl_value(const RunResult& result, const RunRow& row, const Column& column) {
+// `time_limit` is the log's seconds per run, empty when unknown.
+std::string ompl_value(const RunResult& result, const RunRow& row, const Column& column,
+                       const std::string& time_limit) {
   if (column.kind == Kind::run_status) return status_index(result.status);
+  if (column.kind == Kind::planning_time && !(result.ok() && result.record.success)) return time_limit;
   const std::string& value = row.value(column.runs_column);
   // A run that failed reached no goal, whatever else it left unmeasured.
   if (column.kind != Kind::boolean) return value;
@@ -148,9 +156,10 @@ void write_log(std::ostream& out, const std::string& scenario, const ScenarioRun
   out << "|>>>\n<<<|\n" << (machine.empty() ? "unknown" : machine) << "\n|>>>\n";
   const std::string seed = setting("seed");
   out << (seed.empty() ? "0" : seed) << " is the random seed\n";
-  const std::string cutoff = setting("cutoff_seconds");
-  out << (cutoff.empty() ? "0" : cutoff) << " seconds per run\n";
-  out << "0 MB per run\n";
+  // The scenario's cutoff is the time limit; 0 (none, to OMPL) without a manifest.
+  const std::string time_limit = setting("cutoff_seconds");
+  out << (time_limit.empty() ? "0" : time_limit) << " seconds per run\n";
+  out << (last ? last->run_memory_mib : 0) << " MB per run\n";
   std::size_t most_runs = 0;
   double cpu_seconds = 0;
   for (const auto& [planner, rows] : runs.by_planner) {
@@ -182,7 +191,7 @@ void write_log(std::ostream& out, const std::string& scenario, const ScenarioRun
     out << rows.size() << " runs\n";
     for (const RunResult* result : rows) {
       const RunRow row = row_of(*result);
-      for (const Column& column : columns()) out << ompl_value(*result, row, column) << "; ";
+      for (const Column& column : columns()) out << ompl_value(*result, row, column, time_limit) << "; ";
       out << '\n';
     }
     out << ".\n";

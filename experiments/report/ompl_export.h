@@ -4,16 +4,20 @@
 // them. Each scenario is an OMPL experiment, each planner an OMPL planner with its
 // parameters as common properties, each run a row:
 //
-//   time REAL                     simulated seconds to the goal (empty: not reached)
+//   time REAL                     planning CPU seconds; an unsolved run's is the time limit
+//                                 (the log's seconds per run: the scenario's cutoff)
+//   memory REAL                   peak resident memory of the run's process, MiB (OMPL's MB)
 //   solved BOOLEAN                the goal was reached (the thesis's S.R.)
 //   solved_without_contact BOOLEAN
 //   collision_checks INTEGER, nearest_neighbor_lookups INTEGER   (the thesis's C.C., N.N.)
 //   solution_length REAL          the path driven, map units
-//   planning_cpu_time REAL, stalled_time REAL, first_contact_time REAL, min_clearance REAL
+//   time_to_goal REAL             simulated seconds to the goal (empty: not reached)
+//   stalled_time REAL, first_contact_time REAL, min_clearance REAL
 //   run INTEGER, restarts INTEGER, contacts INTEGER, ticks INTEGER
 //   run_status ENUM               ok, error, crashed or timeout (runs.csv's status)
 //
-// Unmeasured values are empty (NULL in the database), never 0.
+// The log's MB per run is the experiment's memory limit (0: none). Unmeasured values are
+// empty (NULL in the database), never 0.
 #pragma once
 
 #include <filesystem>

@@ -81,9 +81,9 @@ int keep_only_output(int output) {
   ::_exit(write_all(output, text) ? 0 : EX_SOFTWARE);
 }
 
-ChildEnd end_of(int status) {
-  if (WIFSIGNALED(status)) return {true, WTERMSIG(status)};
-  return {false, WEXITSTATUS(status)};
+ChildEnd end_of(int status, const rusage& usage) {
+  if (WIFSIGNALED(status)) return {true, WTERMSIG(status), usage.ru_maxrss};
+  return {false, WEXITSTATUS(status), usage.ru_maxrss};
 }
 
 }  // namespace
@@ -147,10 +147,11 @@ bool ChildProcess::read_output() {
 ChildEnd ChildProcess::wait() {
   if (pid_ <= 0) throw std::logic_error("the child process has already been reaped");
   int status = 0;
-  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  rusage usage{};
+  while (::wait4(pid_, &status, 0, &usage) < 0 && errno == EINTR) {
   }
   pid_ = -1;
-  return end_of(status);
+  return end_of(status, usage);
 }
 
 ChildEnd ChildProcess::kill() {

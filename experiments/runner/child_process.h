@@ -21,6 +21,8 @@ bool address_space_limit_supported();
 struct ChildEnd {
   bool by_signal = false;
   int code = 0;  // the exit status, or the signal
+  // The child's peak resident set size (wait4's ru_maxrss, KiB on Linux).
+  long peak_rss_kib = 0;
   // "exited with status 1", "SIGSEGV (Segmentation fault)".
   std::string describe() const;
 };

@@ -27,6 +27,8 @@ const std::vector<ColumnEntry>& runs_file_dictionary() {
        "least distance between the robot's square and any obstacle at the ends of ticks (0 when touching); empty "
        "in a world without obstacles"},
       {"ticks", "count", "ticks simulated (a tick is the scenario's tick_seconds, 0.05 s by default)"},
+      {"peak_rss_mib", "MiB (real, measured)",
+       "peak resident memory of the run's own process; varies from machine to machine; empty for a failed run"},
       {"status", "",
        "ok, or why the run has no measurements: `error: ` and what it threw, `crashed: ` and the signal, "
        "`timeout: ` and the limit"},

@@ -54,7 +54,11 @@ std::optional<RunRow> written_row(const std::string& text, const PlannedRun& pla
 
 RunRow ended_row(ActiveRun& active) {
   const ChildEnd end = active.child->wait();
-  if (std::optional<RunRow> row = written_row(active.child->output(), *active.planned)) return std::move(*row);
+  if (std::optional<RunRow> row = written_row(active.child->output(), *active.planned)) {
+    // A failed run's measurements stay empty, its memory too.
+    if (row->ok()) row->values[runs_file_column("peak_rss_mib")] = number_text(end.peak_rss_kib / 1024.0);
+    return std::move(*row);
+  }
   std::string status = std::string(status_crashed_prefix) + end.describe();
   if (!end.by_signal) status += " without writing its row";
   return failed_row(active.planned->key(), active.planned->scenario->seed, std::move(status));

@@ -63,11 +63,27 @@ constexpr FailurePrefix failure_prefixes[] = {{status_error_prefix, RunStatus::e
                                               {status_crashed_prefix, RunStatus::crashed},
                                               {status_timeout_prefix, RunStatus::timeout}};
 
+// The columns of a runs.csv written before replan measured each run's memory.
+const std::vector<std::string>& columns_without_memory() {
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> names = runs_file_columns();
+    std::erase(names, "peak_rss_mib");
+    return names;
+  }();
+  return columns;
+}
+
+// Whether a runs.csv of an older replan, without peak_rss_mib, is read (its runs' memory
+// unmeasured) or refused: reports may read it, an experiment must not append rows of
+// more columns to it.
+enum class OlderColumns { read, refuse };
+
 // The results of the complete lines of a runs.csv (every line ended by '\n').
-std::vector<RunResult> parse_rows(std::string_view text, const fs::path& file) {
+std::vector<RunResult> parse_rows(std::string_view text, const fs::path& file, OlderColumns older) {
   std::vector<RunResult> results;
   std::set<RunKey> keys;
   std::size_t line_number = 0;
+  bool without_memory = false;
   while (!text.empty()) {
     const std::size_t end = text.find('\n');
     std::string_view line = text.substr(0, end);
@@ -77,10 +93,19 @@ std::vector<RunResult> parse_rows(std::string_view text, const fs::path& file) {
     std::optional<std::vector<std::string>> fields = split_csv_line(line);
     if (!fields) fail(file, line_number, "malformed CSV (an unclosed quote or text after a closing quote)");
     if (line_number == 1) {
-      if (*fields != runs_file_columns()) {
+      without_memory = *fields == columns_without_memory();
+      if (without_memory && older == OlderColumns::refuse) {
+        fail(file, 1,
+             "was written by an older replan, without the peak_rss_mib column; write to another folder to run "
+             "more");
+      }
+      if (*fields != runs_file_columns() && !without_memory) {
         fail(file, 1, "the columns are not those of this replan's runs.csv; write to another folder");
       }
       continue;
+    }
+    if (without_memory && fields->size() == columns_without_memory().size()) {
+      fields->insert(fields->begin() + static_cast<std::ptrdiff_t>(runs_file_column("peak_rss_mib")), "");
     }
     if (fields->size() != runs_file_columns().size()) {
       fail(file, line_number,
@@ -177,7 +202,7 @@ std::vector<RunResult> read_run_results(const fs::path& file) {
     fail(file, static_cast<std::size_t>(std::ranges::count(text, '\n')) + 1,
          "ends in a partial row (an experiment was stopped); rerun it to complete the file");
   }
-  return parse_rows(text, file);
+  return parse_rows(text, file, OlderColumns::read);
 }
 
 std::vector<RunRow> read_runs_file(const fs::path& file) {
@@ -221,7 +246,7 @@ RunsFileWriter::RunsFileWriter(const fs::path& file, Existing existing) : file_(
     if (text.empty()) {
       write_all(header_line());
     } else {
-      for (const RunResult& result : parse_rows(text, file)) recorded_.insert(result.key());
+      for (const RunResult& result : parse_rows(text, file, OlderColumns::refuse)) recorded_.insert(result.key());
     }
   } catch (...) {
     ::close(descriptor_);

@@ -14,11 +14,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The first column in which two rows of the same run differ, if any but the CPU time.
+// The first column in which two rows of the same run differ, if any but the CPU time and
+// memory, which vary from machine to machine.
 std::optional<std::string> differing_column(const RunRow& a, const RunRow& b) {
   const std::size_t cpu_seconds = runs_file_column("planning_cpu_seconds");
+  const std::size_t memory = runs_file_column("peak_rss_mib");
   for (std::size_t i = 0; i < a.values.size(); ++i) {
-    if (i != cpu_seconds && a.values[i] != b.values[i]) return runs_file_columns()[i];
+    if (i != cpu_seconds && i != memory && a.values[i] != b.values[i]) return runs_file_columns()[i];
   }
   return std::nullopt;
 }

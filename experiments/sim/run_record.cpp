@@ -28,7 +28,8 @@ const std::vector<std::string>& run_record_columns() {
                                                 "contacts",
                                                 "first_contact_time",
                                                 "min_clearance",
-                                                "ticks"};
+                                                "ticks",
+                                                "peak_rss_mib"};
   return columns;
 }
 
@@ -49,7 +50,8 @@ std::vector<std::string> run_record_values(const RunRecord& record) {
           std::to_string(record.contacts),
           optional_number(record.first_contact_time),
           optional_number(record.min_clearance),
-          std::to_string(record.ticks)};
+          std::to_string(record.ticks),
+          optional_number(record.peak_rss_mib)};
 }
 
 }  // namespace replan::experiments

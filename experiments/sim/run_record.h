@@ -28,6 +28,9 @@ struct RunRecord {
   std::optional<double> first_contact_time;
   std::optional<double> min_clearance;  // empty when the world has no obstacle
   std::uint64_t ticks = 0;
+  // Peak resident memory of the process the run had to itself, MiB; empty without one
+  // (`replan run` simulates in its own process, whose memory is not the run's alone).
+  std::optional<double> peak_rss_mib;
 
   friend bool operator==(const RunRecord&, const RunRecord&) = default;
 };

@@ -70,6 +70,7 @@ void write_json(const RunRecord& record, std::ostream& out) {
   object.add_number("first_contact_time", record.first_contact_time);
   object.add_number("min_clearance", record.min_clearance);
   object.add("ticks", record.ticks);
+  object.add_number("peak_rss_mib", record.peak_rss_mib);
   // Invalid UTF-8 in a name is replaced rather than refused: the record is still worth having.
   out << std::move(object).finish().dump(-1, ' ', false, Json::error_handler_t::replace) << '\n';
 }

@@ -105,6 +105,7 @@ RunRecord parse_run_record(const RowText& row, RecordPart part) {
   record.first_contact_time = read.optional_number("first_contact_time");
   record.min_clearance = read.optional_number("min_clearance");
   record.ticks = read.measured_count<std::uint64_t>("ticks");
+  record.peak_rss_mib = read.optional_number("peak_rss_mib");
   return record;
 }
 

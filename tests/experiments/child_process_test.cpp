@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <memory>
 #include <stdexcept>
 #include <thread>
 
@@ -45,4 +46,27 @@ TEST_CASE("a child killed is described by its signal", "[runner]") {
   CHECK(end.by_signal);
   CHECK(end.code == SIGKILL);
   CHECK(end.describe() == "SIGKILL (Killed)");
+}
+
+// The child's peak memory is its own: 256 MiB it touched count in full, whatever the
+// caller holds; a child that allocates nothing stays well below that.
+TEST_CASE("a child's peak resident memory is measured", "[runner]") {
+  constexpr std::size_t touched = std::size_t{256} << 20;
+  ChildProcess idle([] { return std::string("done\n"); }, std::nullopt);
+  all_output(idle);
+  const long idle_kib = idle.wait().peak_rss_kib;
+  ChildProcess hungry(
+      [] {
+        const std::unique_ptr<char[]> block(new char[touched]);
+        // Volatile, so that the compiler cannot leave out the writes and the allocation.
+        volatile char* bytes = block.get();
+        for (std::size_t page = 0; page < touched; page += 4096) bytes[page] = 1;
+        return std::string(1, bytes[touched - 4096] == 1 ? 'y' : 'n');
+      },
+      std::nullopt);
+  CHECK(all_output(hungry) == "y");
+  const long hungry_kib = hungry.wait().peak_rss_kib;
+  CHECK(idle_kib > 0);
+  CHECK(hungry_kib >= static_cast<long>(touched >> 10));
+  CHECK(idle_kib < hungry_kib - static_cast<long>(touched >> 11));
 }

@@ -57,9 +57,9 @@ TEST_CASE("shards merged equal the unsharded run, row for row and in order", "[r
   const auto outcome = merge_folders(merged, {second, first});
   CHECK(outcome.rows == 12);
   CHECK(outcome.duplicates == 0);
-  auto expected = replan::test_support::results_without_cpu_seconds(whole);
+  auto expected = replan::test_support::results_without_machine_measures(whole);
   std::ranges::sort(expected, {}, &replan::experiments::RunResult::key);
-  CHECK(replan::test_support::results_without_cpu_seconds(merged) == expected);  // merged rows come sorted
+  CHECK(replan::test_support::results_without_machine_measures(merged) == expected);  // merged rows come sorted
 
   const auto manifest = replan::experiments::read_manifest(merged);
   REQUIRE(manifest);
@@ -72,7 +72,7 @@ TEST_CASE("shards merged equal the unsharded run, row for row and in order", "[r
   SECTION("a run in two folders with the same results is kept once") {
     const fs::path again = fresh_folder("merged-again");
     CHECK(merge_folders(again, {whole, first}).duplicates == 6);
-    CHECK(replan::test_support::results_without_cpu_seconds(again) == expected);
+    CHECK(replan::test_support::results_without_machine_measures(again) == expected);
   }
   SECTION("a run in two folders with different results is refused") {
     auto rows = read_runs_file(first / "runs.csv");

@@ -73,6 +73,7 @@ RunRecord random_record(std::mt19937_64& random) {
   record.first_contact_time = pick_optional(random);
   record.min_clearance = pick_optional(random);
   record.ticks = pick(awkward_counts, random);
+  record.peak_rss_mib = pick_optional(random);
   return record;
 }
 
@@ -90,6 +91,7 @@ void check_same(const RunRecord& read, const RunRecord& written) {
   CHECK(same_bits(read.stalled_seconds, written.stalled_seconds));
   CHECK(same_bits(read.first_contact_time, written.first_contact_time));
   CHECK(same_bits(read.min_clearance, written.min_clearance));
+  CHECK(same_bits(read.peak_rss_mib, written.peak_rss_mib));
 }
 
 // The values through a CSV line and back, as a file holds them.
@@ -204,6 +206,7 @@ TEST_CASE("a value run_record_values could not have written is refused, naming i
              Catch::Equals("runs.csv:7: column time_to_goal: is empty for a successful run"));
   CHECK_THAT(refusal_of("planning_cpu_seconds", "", ok),
              Catch::Equals("runs.csv:7: column planning_cpu_seconds: is empty; it is always measured"));
+  CHECK_THAT(refusal_of("peak_rss_mib", "-", ok), Catch::StartsWith("runs.csv:7: column peak_rss_mib: "));
   CHECK_THAT(refusal_of("stalled_seconds", "1.5s", ok), Catch::StartsWith("runs.csv:7: column stalled_seconds: "));
   CHECK_THAT(refusal_of("success", "yes", ok),
              Catch::Equals("runs.csv:7: column success: 'yes' is neither true nor false"));
@@ -237,4 +240,20 @@ TEST_CASE("every reader of runs.csv refuses a bad value with its file, line and 
   // Resuming an experiment reads the same way.
   CHECK_THROWS_WITH(replan::experiments::RunsFileWriter(file, replan::experiments::RunsFileWriter::Existing::keep),
                     Catch::StartsWith(expected));
+}
+
+// runs-small.csv was written before runs.csv had peak_rss_mib (its header ends with ticks
+// and status): its reports still read it, an experiment does not append to it.
+TEST_CASE("a runs.csv without peak_rss_mib reads with the memory unmeasured, and is not resumed", "[run-record-row]") {
+  const fs::path folder = replan::test_support::fresh_folder("run-record-row-older");
+  const fs::path file = folder / "runs.csv";
+  fs::copy_file(replan::test_support::source("tests/data/experiments/runs-small.csv"), file);
+  const std::vector<replan::experiments::RunResult> results = replan::experiments::read_run_results(file);
+  REQUIRE(results.size() == 16);
+  CHECK(results.front().record.scenario == "dynamic-map1");
+  CHECK(std::ranges::none_of(results, [](const auto& result) { return result.record.peak_rss_mib.has_value(); }));
+  CHECK(replan::experiments::read_runs_file(file).front().value("peak_rss_mib").empty());
+  CHECK_THROWS_WITH(replan::experiments::RunsFileWriter(file, replan::experiments::RunsFileWriter::Existing::keep),
+                    Catch::Contains("runs.csv:1: was written by an older replan, without the peak_rss_mib column"));
+  fs::remove_all(folder);
 }

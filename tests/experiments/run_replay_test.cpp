@@ -112,7 +112,7 @@ Recorded record_run(const Scenario& scenario, int run) {
   return recorded;
 }
 
-// Every column but planning_cpu_seconds, which is measured.
+// Every column but planning_cpu_seconds, which is measured (peak_rss_mib is empty outside a child).
 std::vector<std::string> deterministic_values(const RunRecord& record) {
   std::vector<std::string> values = replan::experiments::run_record_values(record);
   const auto& columns = replan::experiments::run_record_columns();

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <string>
 
 #include "experiments/runner/child_process.h"
 #include "experiments/runner/experiment_file.h"
@@ -86,11 +87,13 @@ std::string status_of(const std::map<replan::experiments::RunKey, replan::experi
   CHECK(row->second.value("seed") == std::to_string(experiment.runs().front().scenario->seed));
   CHECK(row->second.value("success").empty());
   CHECK(row->second.value("ticks").empty());
+  CHECK(row->second.value("peak_rss_mib").empty());
   return row->second.value("status");
 }
 
-std::vector<std::string> without_cpu_seconds(std::vector<std::string> values) {
+std::vector<std::string> without_machine_measures(std::vector<std::string> values) {
   values[replan::experiments::runs_file_column("planning_cpu_seconds")].clear();
+  values[replan::experiments::runs_file_column("peak_rss_mib")].clear();
   return values;
 }
 
@@ -109,7 +112,11 @@ TEST_CASE("a run that crashes, never ends or allocates without bound is recorded
     const auto& row = rows.at(planned.key());
     CHECK(row.ok());
     CHECK(row.value("success") == "true");
-    CHECK(without_cpu_seconds(row.values) == without_cpu_seconds(replan::experiments::run_row(planned).values));
+    // Measured in the run's own process; a run in this process leaves it unmeasured.
+    CHECK(std::stod(row.value("peak_rss_mib")) > 0);
+    CHECK(replan::experiments::run_row(planned).value("peak_rss_mib").empty());
+    CHECK(without_machine_measures(row.values) ==
+          without_machine_measures(replan::experiments::run_row(planned).values));
   }
   CHECK(status_of(rows, Misbehaviour::segfault, experiment) == "crashed: SIGSEGV (Segmentation fault)");
   CHECK(status_of(rows, Misbehaviour::endless_loop, experiment) == "timeout: killed after 1 s of wall-clock time");
@@ -131,6 +138,6 @@ TEST_CASE("failed runs give the same rows for one job as for three", "[runner]")
   REQUIRE(one_job.size() == three_jobs.size());
   for (const auto& [key, row] : one_job) {
     INFO(key.planner << " run " << key.run);
-    CHECK(without_cpu_seconds(row.values) == without_cpu_seconds(three_jobs.at(key).values));
+    CHECK(without_machine_measures(row.values) == without_machine_measures(three_jobs.at(key).values));
   }
 }

@@ -57,7 +57,7 @@ ExperimentOutcome run(const std::string& name, const fs::path& out, std::size_t 
 
 // The rows sorted: jobs finish in any order.
 std::vector<replan::experiments::RunResult> rows_of(const fs::path& folder) {
-  auto rows = replan::test_support::results_without_cpu_seconds(folder);
+  auto rows = replan::test_support::results_without_machine_measures(folder);
   std::ranges::sort(rows, {}, &replan::experiments::RunResult::key);
   return rows;
 }

@@ -192,18 +192,19 @@ step "the same experiment unsharded"
 "$build/experiments/replan" experiment "$experiment" --out "$scratch/whole" >/dev/null 2>&1 ||
   fail "the unsharded experiment failed"
 
-# A runs.csv without its planning_cpu_seconds column, header first, rows sorted.
-without_cpu_seconds() {
+# A runs.csv without its planning_cpu_seconds and peak_rss_mib columns (they vary from
+# machine to machine), header first, rows sorted.
+without_machine_measures() {
   awk -F, -v OFS=, '
-    NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "planning_cpu_seconds") column = i
-              if (!column) { print FILENAME ": no planning_cpu_seconds column" > "/dev/stderr"; exit 1 } }
-    { $column = ""; print }' "$1" | {
+    NR == 1 { for (i = 1; i <= NF; ++i) { if ($i == "planning_cpu_seconds") cpu = i; if ($i == "peak_rss_mib") memory = i }
+              if (!cpu || !memory) { print FILENAME ": no planning_cpu_seconds or peak_rss_mib column" > "/dev/stderr"; exit 1 } }
+    { $cpu = ""; $memory = ""; print }' "$1" | {
     IFS= read -r header && echo "$header"
     LC_ALL=C sort
   }
 }
-without_cpu_seconds results/tiny/runs.csv >"$scratch/merged.rows"
-without_cpu_seconds "$scratch/whole/runs.csv" >"$scratch/whole.rows"
+without_machine_measures results/tiny/runs.csv >"$scratch/merged.rows"
+without_machine_measures "$scratch/whole/runs.csv" >"$scratch/whole.rows"
 runs=$(($(wc -l <"$scratch/whole.rows") - 1))
 shard_runs=0
 for shard in 1 2 3; do
@@ -214,12 +215,12 @@ done
 ((runs > 0 && shard_runs == runs)) || fail "the shards hold $shard_runs runs, the unsharded run $runs"
 diff -u "$scratch/whole.rows" "$scratch/merged.rows" >&2 ||
   fail "the merged runs.csv differs from the unsharded one (above: - unsharded, + merged)"
-step "merged runs.csv of the 3 shards = the unsharded runs.csv: $runs runs (planning_cpu_seconds aside)"
+step "merged runs.csv of the 3 shards = the unsharded runs.csv: $runs runs (planning_cpu_seconds and peak_rss_mib aside)"
 
 # The README's resubmission of one task: shard 2 loses all but its first run, as if its
 # task had been killed, and a new one-task array told the number of shards completes it.
 shard2=results/tiny-shards/shard-2-of-3/runs.csv
-without_cpu_seconds "$shard2" >"$scratch/shard2.rows"
+without_machine_measures "$shard2" >"$scratch/shard2.rows"
 head -n 2 "$shard2" >"$shard2.kept" && mv "$shard2.kept" "$shard2"
 started=$SECONDS
 again=$(SHARDS=3 sbatch --parsable --cpus-per-task=1 --array=2 experiments/slurm/replan-array.sbatch "$experiment")
@@ -228,7 +229,7 @@ again_state=$(job_states "$again")
 echo "$again_state"
 [[ $again_state == *'JobState=COMPLETED ExitCode=0:0' ]] || fail "the resubmitted task did not complete"
 grep -q '1 already there' "replan-${again}_2.log" || fail "the resubmitted task did not resume: $(cat "replan-${again}_2.log")"
-without_cpu_seconds "$shard2" >"$scratch/shard2-again.rows"
+without_machine_measures "$shard2" >"$scratch/shard2-again.rows"
 diff -u "$scratch/shard2.rows" "$scratch/shard2-again.rows" >&2 ||
   fail "the resumed shard 2 differs from its first run (above: - first, + resumed)"
 step "SHARDS=3 --array=2 resumed shard 2 of 3 to its $(($(wc -l <"$scratch/shard2.rows") - 1)) runs after $((SECONDS - started)) s"

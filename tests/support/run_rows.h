@@ -8,7 +8,8 @@
 
 namespace replan::test_support {
 
-// The rows in file order, with the one measurement no two runs share (CPU seconds) zeroed.
-std::vector<experiments::RunResult> results_without_cpu_seconds(const std::filesystem::path& folder);
+// The rows in file order, without the measurements that vary from machine to machine
+// (CPU seconds zeroed, memory unmeasured).
+std::vector<experiments::RunResult> results_without_machine_measures(const std::filesystem::path& folder);
 
 }  // namespace replan::test_support
