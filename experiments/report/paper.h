@@ -2,6 +2,9 @@
 // rankings of a report folder, into DIR/paper.pdf. The paper's sources are copied to
 // DIR/paper/ with a generated facts.tex (what the folder's runs were made by), and
 // pdflatex runs there twice (for the references), given `\results` as the way to DIR.
+// A folder with none of the thesis's scenarios is another experiment: facts.tex then sets
+// \thesisfalse, and experiment.tex and results.tex beside it give that experiment's
+// settings, planners, tables and figures in place of the thesis's sections.
 #pragma once
 
 #include <filesystem>

@@ -6,10 +6,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 
 #include "experiments/report/external_program.h"
 #include "experiments/report/figures.h"
 #include "experiments/report/report.h"
+#include "experiments/runner/experiment.h"
 #include "support/test_files.h"
 
 namespace fs = std::filesystem;
@@ -54,6 +56,52 @@ TEST_CASE("replan paper sets the paper around a report's tables and figures", "[
     const std::string text = contents(folder / "paper.txt");
     CHECK_THAT(text, Catch::Contains("Results in dynamic-map1"));
     CHECK_THAT(text, Catch::Contains("partially-known-map2.tex is not in this results folder"));
+  }
+  fs::remove_all(folder);
+}
+
+// tiny.toml's scenarios (tiny-speeds a sweep of the robot's speed over 100 and 200) are
+// none of the thesis's: the paper describes them, with their settings, planner, tables,
+// box plots and sweep figures, and sets none of the thesis's sections.
+TEST_CASE("replan paper describes an experiment other than the thesis's", "[paper]") {
+  if (!tools_present()) return;
+  const fs::path folder = fresh_folder("paper-custom");
+  replan::experiments::ExperimentOptions experiment;
+  experiment.files = {source("tests/data/experiments/tiny.toml")};
+  experiment.out = folder;
+  experiment.jobs = 1;
+  std::ostringstream experiment_log;
+  replan::experiments::run_experiment(experiment, experiment_log, replan::experiments::ProgressLine::Style::log_lines);
+  replan::experiments::ReportOptions report;
+  report.folder = folder;
+  report.thesis_reference = source("data/reference");
+  replan::experiments::write_report(report);
+  replan::experiments::write_figures({folder, source("experiments/report/plots"), source("data/reference")});
+
+  replan::experiments::build_paper({folder, source("paper")});
+  // Two scenarios and the sweep's two, of one planner, three runs each.
+  CHECK_THAT(contents(folder / "paper/facts.tex"), Catch::Contains("\\thesisfalse") &&
+                                                       Catch::Contains("\\newcommand\\resultsscenarios{4}") &&
+                                                       Catch::Contains("\\newcommand\\resultsplanners{1}") &&
+                                                       Catch::Contains("\\newcommand\\resultsruns{12}"));
+  CHECK_THAT(contents(folder / "paper/experiment.tex"), Catch::Contains("\\item[\\texttt{tiny-speeds-200}] ") &&
+                                                            Catch::Contains("\\texttt{robot\\_speed = 200.0}") &&
+                                                            Catch::Contains("\\item[\\texttt{rrt-connect}]"));
+  const std::string log = contents(folder / "paper/replan.log");
+  CHECK_THAT(log, Catch::Contains("tables/tiny-speeds-100.tex") && Catch::Contains("tables/tiny-walled-goal.tex") &&
+                      Catch::Contains("figures/times-tiny-corridor.pdf") &&
+                      Catch::Contains("figures/tiny-speeds-success.pdf"));
+  CHECK_THAT(log, !Catch::Contains("is not in this results folder") && !Catch::Contains("rankings.tex"));
+  CHECK_THAT(log, !Catch::Contains("There were undefined references") && !Catch::Contains("Overfull \\hbox"));
+  if (replan::experiments::find_program("pdftotext")) {
+    replan::experiments::run_program({"pdftotext", "paper.pdf", "paper.txt"}, folder, folder / "pdftotext.log");
+    const std::string text = contents(folder / "paper.txt");
+    CHECK_THAT(text, Catch::Contains("the replan experiment tiny"));
+    for (const char* scenario : {"tiny-corridor", "tiny-walled-goal", "tiny-speeds-100", "tiny-speeds-200"}) {
+      CHECK_THAT(text, Catch::Contains(std::string("Results in ") + scenario));
+    }
+    CHECK_THAT(text, !Catch::Contains("Comparison with the thesis") && !Catch::Contains("Limitations") &&
+                         !Catch::Contains("not in this results folder") && !Catch::Contains("Barriga"));
   }
   fs::remove_all(folder);
 }
