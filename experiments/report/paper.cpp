@@ -162,8 +162,7 @@ void write_experiment_setup(const FolderFacts& facts, std::ostream& out) {
         break;
       }
     }
-    out << (parameters ? settings_text(*parameters, "no parameters") : "its parameters are not recorded")
-        << '\n';
+    out << (parameters ? settings_text(*parameters, "no parameters") : "its parameters are not recorded") << '\n';
   }
   out << "\\end{description}}\n";
 }

@@ -20,7 +20,7 @@ struct RunOutputs {
   geometry::Map* map = nullptr;   // receives the true map the picture draws
   // Work mode: what each plan() call spent of its budget (C.C. + N.N.), one a planning tick.
   std::vector<double>* tick_work = nullptr;
-  RunReplay* replay = nullptr;    // filled tick by tick, for replay_page.h
+  RunReplay* replay = nullptr;  // filled tick by tick, for replay_page.h
 };
 
 // A run is determined by (scenario, planner, run index). Throws ScenarioError for a
