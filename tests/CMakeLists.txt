@@ -108,6 +108,14 @@ add_cli_exit(verify_collision 1 "in collision: "
              verify --map data/maps/office.rmap --path tests/data/paths/through-wall.path)
 add_cli_exit(verify_bad_input 2 "bad-line.path:3: "
              verify --map data/maps/office.rmap --path tests/data/paths/bad-line.path)
+add_cli_exit(verify_run_free 0 "^free: no contact in [0-9]+ ticks"
+             verify --scenario data/scenarios/dynamic-map1.toml --run 1 --trace tests/data/traces/dynamic-map1-run1.csv)
+add_cli_exit(verify_run_through_wall 1 "contact at 0.0[0-9]* s: obstacle 0 \\(static\\), penetration"
+             verify --scenario data/scenarios/dynamic-map1.toml --run 1 --trace tests/data/traces/through-wall.csv)
+add_cli_exit(verify_run_other_trace 2 "not a trace of this run"
+             verify --scenario data/scenarios/dynamic-map1.toml --run 2 --trace tests/data/traces/dynamic-map1-run1.csv)
+add_cli_exit(verify_run_incomplete 2 "--run is required"
+             verify --scenario data/scenarios/dynamic-map1.toml --trace tests/data/traces/dynamic-map1-run1.csv)
 add_cli_exit(collide_free 0 "^free$" collide --map data/maps/office.rmap --segments tests/data/paths/free-query.txt)
 add_cli_exit(collide_blocked 1 "blocked" collide --map data/maps/office.rmap --segments data/queries/office-demo.txt)
 add_cli_exit(collide_bad_map 2 "truncated.rmap:[0-9]+: "

@@ -224,22 +224,45 @@ void add_reproduce(CLI::App& app, replan::experiments::ReproduceOptions& options
   reproduce->callback([&options] { replan::experiments::reproduce(options, std::cout, std::cerr, progress_style()); });
 }
 
-void add_verify(CLI::App& app, replan::experiments::VerifyOptions& options, bool& negative_finding) {
+void add_verify(CLI::App& app, replan::experiments::VerifyOptions& options,
+                replan::experiments::VerifyExecutionOptions& execution, bool& negative_finding) {
   CLI::App* verify = app.add_subcommand(
-      "verify", "Re-check a path exactly: every segment in collision, the obstacle and the penetration depth");
-  verify->add_option("--map", options.map, "Map file: replan text map (.rmap), PBM or MovingAI .map")
-      ->required()
-      ->check(CLI::ExistingFile);
-  verify->add_option("--path", options.path, "The path: one 'x y' waypoint a line, '#' starts a comment")
-      ->required()
-      ->check(CLI::ExistingFile);
+      "verify",
+      "Re-check a path exactly (--map, --path): every segment in collision, the obstacle and the penetration depth; "
+      "or an executed run (--scenario, --run, --trace): every contact with its time, obstacle and depth");
+  CLI::Option* map = verify->add_option("--map", options.map, "Map file: replan text map (.rmap), PBM or MovingAI .map")
+                         ->check(CLI::ExistingFile);
+  CLI::Option* path =
+      verify->add_option("--path", options.path, "The path: one 'x y' waypoint a line, '#' starts a comment")
+          ->check(CLI::ExistingFile);
   verify
       ->add_option("--robot-half-size", options.robot_half_size, "Half-size of the square robot (overrides the map's)")
       ->check(finite_range(0, max_length));
   verify->add_option("--pbm-scale", options.pbm_scale, "Map units per PBM pixel")
       ->check(finite_range(0, max_length, false));
-  verify->callback(
-      [&options, &negative_finding] { negative_finding = replan::experiments::run_verify(options, std::cout) > 0; });
+  CLI::Option* scenario = verify->add_option("--scenario", execution.scenario, "Scenario file (.toml) of the run")
+                              ->check(CLI::ExistingFile);
+  CLI::Option* run = verify->add_option("--run", execution.run, "Index of the run")->check(whole_range(0, max_count));
+  CLI::Option* trace =
+      verify->add_option("--trace", execution.trace, "The run's trace (replan run --trace)")->check(CLI::ExistingFile);
+  for (CLI::Option* of_path : {map, path}) {
+    for (CLI::Option* of_run : {scenario, run, trace}) of_path->excludes(of_run);
+  }
+  // Which of the two checks runs is decided by its options; each needs all of its own.
+  const auto require = [](std::initializer_list<CLI::Option*> options) {
+    for (CLI::Option* option : options) {
+      if (!*option) throw CLI::RequiredError(option->get_name());
+    }
+  };
+  verify->callback([=, &options, &execution, &negative_finding] {
+    if (*scenario || *run || *trace) {
+      require({scenario, run, trace});
+      negative_finding = replan::experiments::run_verify_execution(execution, std::cout) > 0;
+    } else {
+      require({map, path});
+      negative_finding = replan::experiments::run_verify(options, std::cout) > 0;
+    }
+  });
 }
 
 void add_bench(CLI::App& app, replan::experiments::BenchOptions& options) {
@@ -349,7 +372,8 @@ int main(int argc, char** argv) {
   replan::experiments::ReproduceOptions reproduce_options;
   add_reproduce(app, reproduce_options);
   replan::experiments::VerifyOptions verify_options;
-  add_verify(app, verify_options, negative_finding);
+  replan::experiments::VerifyExecutionOptions verify_execution_options;
+  add_verify(app, verify_options, verify_execution_options, negative_finding);
   replan::experiments::BenchOptions bench_options;
   add_bench(app, bench_options);
   replan::experiments::ConformOptions conform_options;

@@ -6,6 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "experiments/scenario/scenario_error.h"
+#include "experiments/scenario/scenario_reader.h"
+#include "experiments/sim/execution_check.h"
 #include "geometry/base/number_text.h"
 #include "geometry/base/parse_decimal.h"
 #include "geometry/collision/penetration.h"
@@ -68,6 +71,46 @@ std::size_t run_verify(const VerifyOptions& options, std::ostream& out) {
     out << "in collision: " << colliding << " of " << segments << " segments\n";
   }
   return colliding;
+}
+
+std::size_t run_verify_execution(const VerifyExecutionOptions& options, std::ostream& out) {
+  const std::vector<Scenario> scenarios = read_scenarios(options.scenario);
+  if (scenarios.size() != 1) {
+    throw ScenarioError(options.scenario.string(), 0,
+                        "holds " + std::to_string(scenarios.size()) + " scenarios; verify takes a file of one");
+  }
+  const Scenario& scenario = scenarios.front();
+  if (options.run < 0 || options.run >= scenario.runs) {
+    throw std::runtime_error("run " + std::to_string(options.run) + " is outside the scenario's runs 0.." +
+                             std::to_string(scenario.runs - 1));
+  }
+  const std::vector<TracedTick> trace = read_trace(options.trace);
+  std::vector<ExecutionContact> contacts;
+  try {
+    contacts = check_execution(scenario, options.run, trace);
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const std::runtime_error& error) {
+    throw std::runtime_error(options.trace.string() + ": " + error.what());
+  }
+  for (const ExecutionContact& contact : contacts) {
+    out << "contact at " << number_text(contact.time) << " s: ";
+    if (contact.obstacle == geometry::map_boundary_id) {
+      out << "boundary";
+    } else {
+      out << "obstacle " << contact.obstacle << (contact.moving ? " (moving)" : " (static)");
+    }
+    if (contact.depth) out << ", penetration " << number_text(*contact.depth);
+    out << '\n';
+  }
+  const std::size_t ticks = trace.size() - 1;
+  if (contacts.empty()) {
+    out << "free: no contact in " << ticks << " ticks\n";
+  } else {
+    out << "in contact: " << contacts.size() << " contacts in " << ticks << " ticks, the first at "
+        << number_text(contacts.front().time) << " s\n";
+  }
+  return contacts.size();
 }
 
 }  // namespace replan::experiments

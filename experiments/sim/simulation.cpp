@@ -4,70 +4,24 @@
 #include <cmath>
 #include <ctime>
 
-#include "experiments/scenario/moving_positions_reader.h"
 #include "experiments/scenario/planner_parameters.h"
-#include "experiments/scenario/scenario_error.h"
-#include "experiments/sim/moving_obstacle_starts.h"
 #include "experiments/sim/tick_trace.h"
+#include "experiments/sim/true_world_setup.h"
 #include "experiments/sim/wall_clock_overrun.h"
 #include "experiments/sim/world.h"
 #include "geometry/base/fnv1a.h"
-#include "geometry/base/number_text.h"
-#include "geometry/collision/map_collision_checker.h"
-#include "geometry/maps/map_reader.h"
 #include "planners/catalogue/make_planner.h"
 
 namespace replan::experiments {
 namespace {
 
-// Tags that keep the streams of one run apart.
-constexpr std::uint64_t world_stream = 1;
+// Keeps the planner's stream apart from the world's (true_world_setup.cpp).
 constexpr std::uint64_t planner_stream = 2;
 
 double thread_cpu_seconds() {
   timespec now{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
-geometry::Map load_true_map(const Scenario& scenario) {
-  if (scenario.map.empty()) throw ScenarioError(scenario.source.string(), 0, "names no map (the key 'map')");
-  geometry::MapReadOptions options;
-  options.robot_half_size = scenario.robot_half_size;
-  geometry::Map map = geometry::read_map(scenario.map, options);
-  if (!map.start || !map.goal) {
-    throw ScenarioError(scenario.source.string(), 0, "map " + scenario.map.string() + " gives no start or goal");
-  }
-  if (scenario.environment == Environment::unknown) {
-    for (geometry::Obstacle& obstacle : map.obstacles) obstacle.kind = geometry::ObstacleKind::hidden;
-  }
-  const auto true_world = geometry::make_collision_checker(map, geometry::HiddenObstacles::included);
-  if (!true_world.is_free(*map.start)) {
-    throw ScenarioError(scenario.source.string(), 0,
-                        "the start (" + number_text(map.start->x) + ", " + number_text(map.start->y) +
-                            ") puts the robot in collision in " + scenario.map.string() +
-                            ": inside or touching an obstacle, or outside the bounds");
-  }
-  return map;
-}
-
-std::vector<Square> moving_starts(const Scenario& scenario, const geometry::Map& map, Random& random) {
-  if (scenario.moving.count == 0) return {};
-  std::vector<Square> given;
-  StartPlacement placement;
-  if (scenario.moving.positions) {
-    for (const auto& position : read_moving_positions(*scenario.moving.positions)) {
-      given.push_back({position.centre, position.half_size});
-      placement.given_origins.push_back(scenario.moving.positions->string() + ":" + std::to_string(position.line));
-    }
-  }
-  placement.count = static_cast<std::size_t>(scenario.moving.count);
-  placement.half_size = scenario.moving.half_size;
-  placement.robot = {*map.start, map.robot_half_size};
-  // Half a second of the fastest obstacle's travel: no run starts with a
-  // collision forced.
-  placement.robot_clearance = 0.5 * scenario.moving.max_speed_fraction * scenario.robot_speed;
-  return complete_starts(map, std::move(given), placement, random);
 }
 
 }  // namespace
@@ -77,9 +31,9 @@ RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescript
   const planners::ParameterValues parameters = resolve_planner_parameters(scenario, planner);
   geometry::Map map = load_true_map(scenario);
   const auto run_key = static_cast<std::uint64_t>(run);
-  Random world_random = Random::stream({scenario.seed, run_key, world_stream});
-  std::vector<Square> starts = moving_starts(scenario, map, world_random);
-  World world(scenario, map, std::move(starts), world_random);
+  Random world_stream = world_random(scenario, run);
+  std::vector<Square> starts = moving_starts(scenario, map, world_stream);
+  World world(scenario, map, std::move(starts), world_stream);
 
   geometry::LookupCounter lookups;
   const std::unique_ptr<planners::Planner> planning =
@@ -146,6 +100,7 @@ RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescript
       }
     }
     const RobotMotion motion = drive(driven, step);
+    if (outputs.trace) write_trace_pieces(motion, record.ticks + 1, world.now(), scenario.tick_seconds, *outputs.trace);
     for (const RobotMotion::Piece& piece : motion.pieces()) {
       record.path_length += geometry::distance(piece.motion.source, piece.motion.target);
     }

@@ -96,13 +96,19 @@ TEST_CASE("a run repeated with its seed is identical; another seed differs", "[s
   CHECK(first_trace != other_trace);
   CHECK_FALSE(same_record(first, other));
   // A comment line with the units and sizes, then the header naming every moving obstacle
-  // (ids after the map's 36 walls); each tick is one row.
+  // (ids after the map's 36 walls); each tick is one row, each tick the robot moves in at least
+  // one turn point.
   CHECK(first_trace.rfind("# tick: ", 0) == 0);
   const std::string second_line = first_trace.substr(first_trace.find('\n') + 1);
   CHECK(second_line.rfind("tick,time,robot_x,robot_y,moved,obs36_x,obs36_y,obs37_x", 0) == 0);
   CHECK(first_trace.find("half-size 5; moved") != std::string::npos);
   CHECK(first_trace.find("moving ones start at 36.") != std::string::npos);
-  CHECK(static_cast<std::uint64_t>(std::count(first_trace.begin(), first_trace.end(), '\n')) == first.ticks + 3);
+  // Turn points within a tick are comment lines of their own, before the tick's row.
+  std::istringstream lines(first_trace);
+  std::uint64_t rows = 0, pieces = 0;
+  for (std::string line; std::getline(lines, line);) (line.rfind("# piece,", 0) == 0 ? pieces : rows) += 1;
+  CHECK(rows == first.ticks + 3);
+  CHECK(pieces >= first.ticks - static_cast<std::uint64_t>(first.stalled_seconds / scenario.tick_seconds + 0.5));
 }
 
 TEST_CASE("an unreachable goal ends at the cutoff without success", "[simulation]") {

@@ -1,0 +1,62 @@
+#include "experiments/sim/true_world_setup.h"
+
+#include "experiments/scenario/moving_positions_reader.h"
+#include "experiments/scenario/scenario_error.h"
+#include "experiments/sim/moving_obstacle_starts.h"
+#include "geometry/base/number_text.h"
+#include "geometry/collision/map_collision_checker.h"
+#include "geometry/maps/map_reader.h"
+
+namespace replan::experiments {
+namespace {
+
+// Keeps the world's stream apart from the planner's (simulation.cpp).
+constexpr std::uint64_t world_stream = 1;
+
+}  // namespace
+
+geometry::Map load_true_map(const Scenario& scenario) {
+  if (scenario.map.empty()) throw ScenarioError(scenario.source.string(), 0, "names no map (the key 'map')");
+  geometry::MapReadOptions options;
+  options.robot_half_size = scenario.robot_half_size;
+  geometry::Map map = geometry::read_map(scenario.map, options);
+  if (!map.start || !map.goal) {
+    throw ScenarioError(scenario.source.string(), 0, "map " + scenario.map.string() + " gives no start or goal");
+  }
+  if (scenario.environment == Environment::unknown) {
+    for (geometry::Obstacle& obstacle : map.obstacles) obstacle.kind = geometry::ObstacleKind::hidden;
+  }
+  const auto true_world = geometry::make_collision_checker(map, geometry::HiddenObstacles::included);
+  if (!true_world.is_free(*map.start)) {
+    throw ScenarioError(scenario.source.string(), 0,
+                        "the start (" + number_text(map.start->x) + ", " + number_text(map.start->y) +
+                            ") puts the robot in collision in " + scenario.map.string() +
+                            ": inside or touching an obstacle, or outside the bounds");
+  }
+  return map;
+}
+
+Random world_random(const Scenario& scenario, int run) {
+  return Random::stream({scenario.seed, static_cast<std::uint64_t>(run), world_stream});
+}
+
+std::vector<Square> moving_starts(const Scenario& scenario, const geometry::Map& map, Random& random) {
+  if (scenario.moving.count == 0) return {};
+  std::vector<Square> given;
+  StartPlacement placement;
+  if (scenario.moving.positions) {
+    for (const auto& position : read_moving_positions(*scenario.moving.positions)) {
+      given.push_back({position.centre, position.half_size});
+      placement.given_origins.push_back(scenario.moving.positions->string() + ":" + std::to_string(position.line));
+    }
+  }
+  placement.count = static_cast<std::size_t>(scenario.moving.count);
+  placement.half_size = scenario.moving.half_size;
+  placement.robot = {*map.start, map.robot_half_size};
+  // Half a second of the fastest obstacle's travel: no run starts with a
+  // collision forced.
+  placement.robot_clearance = 0.5 * scenario.moving.max_speed_fraction * scenario.robot_speed;
+  return complete_starts(map, std::move(given), placement, random);
+}
+
+}  // namespace replan::experiments

@@ -1,0 +1,26 @@
+// The true world of one run as the scenario and the run index fix it, before any planner
+// acts: the map with every obstacle, the moving obstacles' starts, and the random stream
+// that then drives their motion. The simulation and the re-check of an executed trace
+// (execution_check.h) both build it here, so they see the same world.
+#pragma once
+
+#include <vector>
+
+#include "experiments/scenario/scenario.h"
+#include "experiments/sim/square.h"
+#include "geometry/base/random.h"
+#include "geometry/maps/map.h"
+
+namespace replan::experiments {
+
+// The scenario's map, every static obstacle hidden in the unknown environment. Throws
+// ScenarioError when it names no map, gives no start or goal, or the start collides.
+geometry::Map load_true_map(const Scenario& scenario);
+
+// The stream of run `run` that places and then moves the moving obstacles.
+Random world_random(const Scenario& scenario, int run);
+
+// The moving obstacles' initial squares, drawn from `random` (which moves on).
+std::vector<Square> moving_starts(const Scenario& scenario, const geometry::Map& map, Random& random);
+
+}  // namespace replan::experiments
