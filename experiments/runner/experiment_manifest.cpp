@@ -289,8 +289,17 @@ void Manifest::add_scenario(const std::string& name, const ScenarioSettings& set
     return std::runtime_error("the runs of scenario '" + name + "' here were made with other settings (" + difference +
                               "); write to another folder");
   };
-  if (const std::string difference = describe_difference(recorded->second.keys, settings.keys); !difference.empty()) {
-    throw conflict(difference);
+  // A changed setting says more than the changed bytes of the file that holds it.
+  const auto settings_only = [](std::map<std::string, std::string> keys) {
+    std::erase_if(keys, [](const auto& key) { return key.first.starts_with("content."); });
+    return keys;
+  };
+  std::string difference = describe_difference(settings_only(recorded->second.keys), settings_only(settings.keys));
+  if (!difference.empty()) throw conflict(difference);
+  difference = describe_difference(recorded->second.keys, settings.keys);
+  if (!difference.empty()) {
+    const auto file = settings.content_files.find(difference.substr(0, difference.find(' ')));
+    throw conflict(file == settings.content_files.end() ? difference : file->second + " changed: " + difference);
   }
   if (const auto runs = settings.keys.find(std::string(runs_key)); runs != settings.keys.end()) {
     std::string& recorded_runs = recorded->second.keys[runs->first];
@@ -319,11 +328,14 @@ ScenarioSettings scenario_settings(const Scenario& scenario,
   for (const ScenarioKey& key : scenario_keys()) {
     if (const std::optional<std::string> text = key.value_text(scenario)) settings.keys[std::string(key.name)] = *text;
   }
-  // The files' contents beside their names: an edited map is another scenario.
-  if (!scenario.map.empty()) settings.keys["content.map"] = to_toml(ScenarioValue(input_fingerprint(scenario.map)));
-  if (scenario.moving.positions) {
-    settings.keys["content.moving.positions"] = to_toml(ScenarioValue(input_fingerprint(*scenario.moving.positions)));
-  }
+  // The files' contents beside their names: an edited map or scenario file is another scenario.
+  const auto fingerprint = [&settings](const std::string& key, const std::filesystem::path& file) {
+    settings.keys[key] = to_toml(ScenarioValue(input_fingerprint(file)));
+    settings.content_files[key] = file.string();
+  };
+  if (!scenario.source.empty()) fingerprint("content.scenario", scenario.source);
+  if (!scenario.map.empty()) fingerprint("content.map", scenario.map);
+  if (scenario.moving.positions) fingerprint("content.moving.positions", *scenario.moving.positions);
   for (const planners::PlannerDescription* planner : planners) {
     auto& parameters = settings.planners[planner->name];
     for (const auto& [name, value] : resolve_planner_parameters(scenario, *planner)) {

@@ -35,6 +35,9 @@ struct ScenarioSettings {
     std::string hash;
   };
   std::map<std::string, Plugin> plugins;
+  // The file behind each content.* key, to name it when it changed (not written: the
+  // scenario keys hold the map's and positions' paths).
+  std::map<std::string, std::string> content_files;
 };
 
 struct ManifestInvocation {

@@ -280,3 +280,29 @@ TEST_CASE("a folder's runs are not resumed after an input file was edited", "[ru
   CHECK_THROWS_WITH(run_experiment(options, log, ProgressLine::Style::log_lines),
                     Catch::Contains("scenario 'corridor'") && Catch::Contains("content.map was \"fnv1a64:"));
 }
+
+TEST_CASE("a resume after the scenario file was edited is refused, naming the file", "[runner][provenance]") {
+  const fs::path inputs = fresh_folder("edited-scenario");
+  const fs::path out = inputs / "out";
+  fs::create_directories(inputs);
+  fs::copy_file(fs::path(REPLAN_SOURCE_DIR) / "tests/data/worlds/corridor.rmap", inputs / "corridor.rmap");
+  std::ofstream(inputs / "corridor.toml") << "map = \"corridor.rmap\"\ncutoff_seconds = 5\n";
+  const std::string experiment_text = "scenarios = [\"corridor.toml\"]\nplanners = [\"rrt-connect\"]\nruns = 1\n";
+  std::ofstream(inputs / "experiment.toml") << experiment_text;
+  ExperimentOptions options;
+  options.files = {inputs / "experiment.toml"};
+  options.out = out;
+  options.jobs = 1;
+  std::ostringstream log;
+  run_experiment(options, log, ProgressLine::Style::log_lines);
+  options.resume = true;
+  CHECK_NOTHROW(run_experiment(options, log, ProgressLine::Style::log_lines));
+
+  // A comment changes no setting, only the scenario file's bytes.
+  std::ofstream(inputs / "corridor.toml", std::ios::app) << "# edited\n";
+  CHECK_THROWS_WITH(run_experiment(options, log, ProgressLine::Style::log_lines),
+                    Catch::Contains((inputs / "corridor.toml").string() + " changed: content.scenario was"));
+  std::ofstream(inputs / "corridor.toml") << "map = \"corridor.rmap\"\ncutoff_seconds = 5\n";
+  CHECK_NOTHROW(run_experiment(options, log, ProgressLine::Style::log_lines));
+
+}
