@@ -260,18 +260,29 @@ TEST_CASE("CSV fields with commas and quotes read back; line breaks become space
   CHECK_FALSE(split_csv_line("\"closed\"text"));
 }
 
-TEST_CASE("a folder's runs are not resumed after an input file was edited", "[runner][provenance]") {
-  const fs::path inputs = fresh_folder("edited-inputs");
-  const fs::path out = inputs / "out";
+namespace {
+
+constexpr const char* corridor_scenario = "map = \"corridor.rmap\"\ncutoff_seconds = 5\n";
+
+// One run of the corridor, from a map, scenario file and experiment file of its own in `inputs`.
+ExperimentOptions corridor_experiment(const fs::path& inputs) {
   fs::create_directories(inputs);
   fs::copy_file(fs::path(REPLAN_SOURCE_DIR) / "tests/data/worlds/corridor.rmap", inputs / "corridor.rmap");
-  std::ofstream(inputs / "corridor.toml") << "map = \"corridor.rmap\"\ncutoff_seconds = 5\n";
+  std::ofstream(inputs / "corridor.toml") << corridor_scenario;
   std::ofstream(inputs / "experiment.toml")
       << "scenarios = [\"corridor.toml\"]\nplanners = [\"rrt-connect\"]\nruns = 1\n";
   ExperimentOptions options;
   options.files = {inputs / "experiment.toml"};
-  options.out = out;
+  options.out = inputs / "out";
   options.jobs = 1;
+  return options;
+}
+
+}  // namespace
+
+TEST_CASE("a folder's runs are not resumed after an input file was edited", "[runner][provenance]") {
+  const fs::path inputs = fresh_folder("edited-inputs");
+  const ExperimentOptions options = corridor_experiment(inputs);
   std::ostringstream log;
   run_experiment(options, log, ProgressLine::Style::log_lines);
   // The same inputs resume; one byte more in the map does not.
@@ -283,26 +294,13 @@ TEST_CASE("a folder's runs are not resumed after an input file was edited", "[ru
 
 TEST_CASE("a resume after the scenario file was edited is refused, naming the file", "[runner][provenance]") {
   const fs::path inputs = fresh_folder("edited-scenario");
-  const fs::path out = inputs / "out";
-  fs::create_directories(inputs);
-  fs::copy_file(fs::path(REPLAN_SOURCE_DIR) / "tests/data/worlds/corridor.rmap", inputs / "corridor.rmap");
-  std::ofstream(inputs / "corridor.toml") << "map = \"corridor.rmap\"\ncutoff_seconds = 5\n";
-  const std::string experiment_text = "scenarios = [\"corridor.toml\"]\nplanners = [\"rrt-connect\"]\nruns = 1\n";
-  std::ofstream(inputs / "experiment.toml") << experiment_text;
-  ExperimentOptions options;
-  options.files = {inputs / "experiment.toml"};
-  options.out = out;
-  options.jobs = 1;
+  const ExperimentOptions options = corridor_experiment(inputs);
   std::ostringstream log;
   run_experiment(options, log, ProgressLine::Style::log_lines);
-  options.resume = true;
-  CHECK_NOTHROW(run_experiment(options, log, ProgressLine::Style::log_lines));
-
   // A comment changes no setting, only the scenario file's bytes.
   std::ofstream(inputs / "corridor.toml", std::ios::app) << "# edited\n";
   CHECK_THROWS_WITH(run_experiment(options, log, ProgressLine::Style::log_lines),
                     Catch::Contains((inputs / "corridor.toml").string() + " changed: content.scenario was"));
-  std::ofstream(inputs / "corridor.toml") << "map = \"corridor.rmap\"\ncutoff_seconds = 5\n";
+  std::ofstream(inputs / "corridor.toml") << corridor_scenario;
   CHECK_NOTHROW(run_experiment(options, log, ProgressLine::Style::log_lines));
-
 }
