@@ -79,6 +79,7 @@ add_cli_failure(experiment_nan_run_timeout "--run-timeout: 'nan' is not finite"
                 experiment tests/data/experiments/tiny.toml --out ${CMAKE_CURRENT_BINARY_DIR}/refused --run-timeout nan)
 add_cli_failure(bench_nan_timeout "--timeout: 'nan' is not finite"
                 bench data/scenarios/static-map1.toml --timeout nan)
+add_cli_failure(bench_scenario_without_map "no-map.toml: names no map" bench tests/data/scenarios/no-map.toml)
 add_cli_failure(bench_huge_timeout "--timeout: '1e10' is outside"
                 bench data/scenarios/static-map1.toml --timeout 1e10)
 add_cli_failure(run_trace_full_disk "/dev/full: cannot be written"

@@ -41,6 +41,7 @@ Problem static_scenario_problem(const std::filesystem::path& file) {
   if (scenario.environment != Environment::static_map || scenario.moving.count != 0) {
     throw ScenarioError(file.string(), 0, "is not static; the race runs with every obstacle known and still");
   }
+  if (scenario.map.empty()) throw ScenarioError(file.string(), 0, "names no map (the key 'map')");
   geometry::Map map = geometry::read_map(scenario.map, {scenario.robot_half_size, 1});
   if (!map.start || !map.goal) throw ScenarioError(file.string(), 0, "its map gives no start or goal");
   const geometry::Point start = *map.start, goal = *map.goal;
