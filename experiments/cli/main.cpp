@@ -149,6 +149,8 @@ void add_experiment(CLI::App& app, replan::experiments::ExperimentOptions& optio
   experiment->add_flag_callback(
       "--no-resume", [&options] { options.resume = false; },
       "Discard the runs DIR holds and start afresh (by default they are kept and skipped)");
+  experiment->add_flag("--extend", options.extend,
+                       "Add the runs of experiments DIR was not written by (by default refused)");
   experiment->callback([&options] { replan::experiments::run_experiment(options, std::cerr, progress_style()); });
 }
 

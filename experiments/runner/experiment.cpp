@@ -89,15 +89,20 @@ ExperimentOutcome run_experiment(const ExperimentOptions& options, std::ostream&
   const ShardSpec shard = options.shard ? parse_shard(*options.shard) : ShardSpec{};
   const std::vector<PlannedRun> share = plan.shard(shard);
 
+  std::vector<ManifestExperiment> experiments;
+  for (const ExperimentFile& experiment : plan.files())
+    experiments.push_back({experiment.file.string(), experiment.contents});
+  Manifest manifest;
+  if (options.resume) manifest = read_manifest(options.out).value_or(Manifest{});
+  if (options.resume && !options.extend && !manifest.experiments.empty()) {
+    check_same_experiments(manifest, experiments, options.out);
+  }
+  for (const ManifestExperiment& experiment : experiments) manifest.add_experiment(experiment);
+
   fs::create_directories(options.out);
   RunsFileWriter runs_file(options.out / "runs.csv",
                            options.resume ? RunsFileWriter::Existing::keep : RunsFileWriter::Existing::discard);
   write_column_dictionary(options.out, {{"runs.csv", runs_file_description, &runs_file_dictionary()}});
-  Manifest manifest;
-  if (options.resume) manifest = read_manifest(options.out).value_or(Manifest{});
-  for (const ExperimentFile& experiment : plan.files()) {
-    manifest.add_experiment({experiment.file.string(), experiment.contents});
-  }
   for (const auto& [name, planners] : plan.planners_by_scenario()) {
     manifest.add_scenario(name, scenario_settings(plan.scenario(name), planners));
   }

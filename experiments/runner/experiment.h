@@ -20,6 +20,7 @@ struct ExperimentOptions {
   std::size_t jobs = 0;              // 0: one per hardware thread
   std::optional<std::string> shard;  // "K/N"
   bool resume = true;                // false: discard the rows DIR holds and start afresh
+  bool extend = false;               // resume: accept experiments DIR was not written by
   RunGuards guards;                  // per run; rows that met one are kept on resume
 };
 
@@ -30,8 +31,9 @@ struct ExperimentOutcome {
   std::size_t failures = 0;
 };
 
-// Refuses a bad experiment file, a bad shard or settings that differ from those of the
-// runs DIR already holds before any run starts (ScenarioError, std::invalid_argument,
+// Refuses a bad experiment file, a bad shard, another experiment than DIR was written by
+// (unless `extend`) or settings that differ from those of the runs DIR already holds,
+// before any run starts (ScenarioError, std::invalid_argument,
 // std::runtime_error). Progress and a last summary line go to `log`.
 ExperimentOutcome run_experiment(const ExperimentOptions& options, std::ostream& log, ProgressLine::Style style);
 

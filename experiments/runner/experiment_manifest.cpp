@@ -324,6 +324,26 @@ void Manifest::add(const Manifest& other) {
   invocations.insert(invocations.end(), other.invocations.begin(), other.invocations.end());
 }
 
+void check_same_experiments(const Manifest& recorded, const std::vector<ManifestExperiment>& now,
+                            const std::filesystem::path& folder) {
+  const auto remedy = "; write to another folder, or pass --extend to add its runs to those there";
+  for (const ManifestExperiment& experiment : now) {
+    const auto same_contents = [&experiment](const ManifestExperiment& known) {
+      return known.contents == experiment.contents;
+    };
+    if (std::ranges::any_of(recorded.experiments, same_contents)) continue;
+    const auto same_file = [&experiment](const ManifestExperiment& known) { return known.file == experiment.file; };
+    if (std::ranges::any_of(recorded.experiments, same_file)) {
+      throw std::runtime_error("experiment file " + experiment.file + " changed since its runs were written to " +
+                               folder.string() + remedy);
+    }
+    std::string held;
+    for (const ManifestExperiment& known : recorded.experiments) held += (held.empty() ? "" : ", ") + known.file;
+    throw std::runtime_error(folder.string() + " holds the runs of " + held + "; " + experiment.file +
+                             " is another experiment" + remedy);
+  }
+}
+
 ScenarioSettings scenario_settings(const Scenario& scenario,
                                    const std::vector<const planners::PlannerDescription*>& planners) {
   ScenarioSettings settings;

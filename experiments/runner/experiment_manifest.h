@@ -73,6 +73,12 @@ struct Manifest {
   void add(const Manifest& other);
 };
 
+// A resume continues the experiments a folder was written by. Throws std::runtime_error,
+// naming the file, for an experiment in `now` that `recorded` does not hold: one whose file
+// changed since, or another experiment. An experiment file that moved is the same one.
+void check_same_experiments(const Manifest& recorded, const std::vector<ManifestExperiment>& now,
+                            const std::filesystem::path& folder);
+
 ScenarioSettings scenario_settings(const Scenario& scenario,
                                    const std::vector<const planners::PlannerDescription*>& planners);
 

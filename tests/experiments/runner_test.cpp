@@ -30,14 +30,31 @@ fs::path experiment(const std::string& name) {
 
 const replan::test_support::ScratchFolder scratch("runner-test");
 
-ExperimentOutcome run(const std::string& name, const fs::path& out, std::size_t jobs = 2, bool resume = true) {
+ExperimentOutcome run(const ExperimentOptions& options) {
+  std::ostringstream log;
+  return run_experiment(options, log, ProgressLine::Style::log_lines);
+}
+
+ExperimentOptions options_of(const std::string& name, const fs::path& out) {
   ExperimentOptions options;
   options.files = {experiment(name)};
   options.out = out;
+  options.jobs = 2;
+  return options;
+}
+
+ExperimentOutcome run(const std::string& name, const fs::path& out, std::size_t jobs = 2, bool resume = true) {
+  ExperimentOptions options = options_of(name, out);
   options.jobs = jobs;
   options.resume = resume;
-  std::ostringstream log;
-  return run_experiment(options, log, ProgressLine::Style::log_lines);
+  return run(options);
+}
+
+// Adds the runs of another experiment to a folder's, as --extend does.
+ExperimentOutcome extend(const std::string& name, const fs::path& out) {
+  ExperimentOptions options = options_of(name, out);
+  options.extend = true;
+  return run(options);
 }
 
 // The rows sorted: jobs finish in any order.
@@ -210,15 +227,57 @@ TEST_CASE("a folder's runs are not resumed with other settings", "[runner]") {
   const fs::path out = scratch.fresh("changed");
   run("tiny", out);
   const std::string before = contents(out / "runs.csv");
-  CHECK_THROWS_WITH(run("changed-settings", out),
+  CHECK_THROWS_WITH(extend("changed-settings", out),
                     Catch::Contains("tiny-corridor") && Catch::Contains("cutoff_seconds was 5.0, now 4.0"));
   CHECK(contents(out / "runs.csv") == before);
+}
+
+TEST_CASE("a folder's runs are not resumed by another experiment unless it extends them", "[runner][provenance]") {
+  const fs::path out = scratch.fresh("another-experiment");
+  run("tiny", out);
+  const std::string before = contents(out / "runs.csv");
+  CHECK_THROWS_WITH(run("walled-goal", out),
+                    Catch::Contains(out.string() + " holds the runs of " + experiment("tiny").string() + "; " +
+                                    experiment("walled-goal").string() + " is another experiment") &&
+                        Catch::Contains("--extend"));
+  CHECK(contents(out / "runs.csv") == before);
+  CHECK(read_manifest(out)->experiments.size() == 1);
+}
+
+TEST_CASE("a folder's runs are not resumed after the experiment file was edited; a moved one resumes",
+          "[runner][provenance]") {
+  const fs::path inputs = scratch.fresh("edited-experiment");
+  fs::create_directories(inputs);
+  const auto copy_experiment = [&inputs](const fs::path& to) {
+    std::string text = contents(experiment("tiny"));
+    // The copy's scenarios are those of the original, wherever it lies.
+    const std::string folder = (fs::path(REPLAN_SOURCE_DIR) / "tests/data/experiments").string() + "/";
+    for (std::size_t at = text.find("\"scenarios/"); at != std::string::npos; at = text.find("\"scenarios/", at + 1)) {
+      text.insert(at + 1, folder);
+    }
+    std::ofstream(to) << text;
+  };
+  copy_experiment(inputs / "tiny.toml");
+  ExperimentOptions options;
+  options.files = {inputs / "tiny.toml"};
+  options.out = inputs / "out";
+  options.jobs = 2;
+  run(options);
+
+  fs::rename(inputs / "tiny.toml", inputs / "moved.toml");
+  options.files = {inputs / "moved.toml"};
+  CHECK(run(options).skipped == 12);
+
+  std::ofstream(inputs / "moved.toml", std::ios::app) << "# edited\n";
+  CHECK_THROWS_WITH(run(options),
+                    Catch::Contains("experiment file " + (inputs / "moved.toml").string() +
+                                    " changed since its runs were written to " + (inputs / "out").string()));
 }
 
 TEST_CASE("a folder's runs are extended by an experiment asking more runs of a scenario", "[runner]") {
   const fs::path out = scratch.fresh("extended");
   run("tiny", out);  // three runs of tiny-walled-goal
-  const ExperimentOutcome extended = run("walled-goal", out);
+  const ExperimentOutcome extended = extend("walled-goal", out);
   CHECK(extended.skipped == 3);
   CHECK(extended.done == 27);
   CHECK(read_manifest(out)->scenarios.at("tiny-walled-goal").keys.at("runs") == "30");
