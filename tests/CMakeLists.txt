@@ -80,6 +80,10 @@ add_cli_failure(experiment_nan_run_timeout "--run-timeout: 'nan' is not finite"
 add_cli_failure(bench_nan_timeout "--timeout: 'nan' is not finite"
                 bench data/scenarios/static-map1.toml --timeout nan)
 add_cli_failure(bench_scenario_without_map "no-map.toml: names no map" bench tests/data/scenarios/no-map.toml)
+add_cli_failure(bench_scen_start_in_wall "start_in_wall.scen:3: the start \\(2.5, 0.5\\) is the centre of a blocked cell"
+                bench tests/data/maps/start_in_wall.scen)
+add_cli_failure(bench_scen_wrong_size "wrong_size.scen:2: the scenario is for a 7x4 map, but .*small.map is 6x4"
+                bench tests/data/maps/wrong_size.scen)
 add_cli_failure(bench_huge_timeout "--timeout: '1e10' is outside"
                 bench data/scenarios/static-map1.toml --timeout 1e10)
 add_cli_failure(run_trace_full_disk "/dev/full: cannot be written"

@@ -56,7 +56,22 @@ Problem movingai_problem(const std::filesystem::path& file) {
   scenario.name = file.stem().string();
   scenario.source = file;
   scenario.map = file.parent_path() / longest.map_name;
-  return {scenario.name, geometry::read_map(scenario.map), longest.start, longest.goal, scenario};
+  geometry::Map map = geometry::read_map(scenario.map);
+  const auto refuse = [&](const std::string& problem) { throw ScenarioError(file.string(), longest.line, problem); };
+  if (map.bounds.width() != static_cast<double>(longest.width) ||
+      map.bounds.height() != static_cast<double>(longest.height)) {
+    refuse("the scenario is for a " + std::to_string(longest.width) + "x" + std::to_string(longest.height) +
+           " map, but " + scenario.map.string() + " is " + number_text(map.bounds.width()) + "x" +
+           number_text(map.bounds.height()));
+  }
+  const geometry::CollisionChecker walls = geometry::make_collision_checker(map, geometry::HiddenObstacles::included);
+  for (const auto& [what, point] : {std::pair{"start", longest.start}, std::pair{"goal", longest.goal}}) {
+    if (!walls.is_free(point)) {
+      refuse(std::string("the ") + what + " (" + number_text(point.x) + ", " + number_text(point.y) +
+             ") is the centre of a blocked cell of " + scenario.map.string());
+    }
+  }
+  return {scenario.name, std::move(map), longest.start, longest.goal, scenario};
 }
 
 Problem read_problem(const std::filesystem::path& file) {

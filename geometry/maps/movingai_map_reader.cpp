@@ -192,6 +192,7 @@ MovingAiScenario parse_scenario(const LineReader& lines, std::string_view text) 
   scenario.start = {fields.cell_centre(4, scenario.width), fields.cell_centre(5, scenario.height)};
   scenario.goal = {fields.cell_centre(6, scenario.width), fields.cell_centre(7, scenario.height)};
   scenario.optimal_length = fields.length(8);
+  scenario.line = lines.line();
   return scenario;
 }
 

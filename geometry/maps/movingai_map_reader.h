@@ -37,6 +37,7 @@ struct MovingAiScenario {
   Point start;  // the centre of the start cell, (x + 0.5, y + 0.5)
   Point goal;   // the centre of the goal cell
   double optimal_length = 0;
+  std::size_t line = 0;  // in its .scen file, for errors found later (a start in a wall)
   friend bool operator==(const MovingAiScenario&, const MovingAiScenario&) = default;
 };
 

@@ -363,8 +363,8 @@ TEST_CASE("MovingAI: scenarios map cells to their centres", "[map_reader]") {
   const std::vector<replan::geometry::MovingAiScenario> scenarios =
       replan::geometry::read_movingai_scenarios(test_map("small.scen"));
   const std::vector<replan::geometry::MovingAiScenario> expected = {
-      {0, "small.map", 6, 4, {0.5, 0.5}, {5.5, 3.5}, 7.82842712},
-      {1, "small.map", 6, 4, {1.5, 2.5}, {4.5, 0.5}, 4.41421356}};
+      {0, "small.map", 6, 4, {0.5, 0.5}, {5.5, 3.5}, 7.82842712, 2},
+      {1, "small.map", 6, 4, {1.5, 2.5}, {4.5, 0.5}, 4.41421356, 3}};
   CHECK(scenarios == expected);
 }
 
