@@ -23,6 +23,7 @@
 #include "experiments/report/paper.h"
 #include "experiments/report/report.h"
 #include "experiments/report/reproduction.h"
+#include "experiments/report/survivability_report.h"
 #include "experiments/runner/experiment.h"
 #include "experiments/runner/experiment_manifest.h"
 #include "experiments/runner/merge.h"
@@ -313,6 +314,26 @@ void add_describe(CLI::App& app, std::string& planner) {
   describe->callback([&planner] { replan::experiments::run_describe(planner, std::cout); });
 }
 
+void add_survivability(CLI::App& app, replan::experiments::SurvivabilityOptions& options) {
+  CLI::App* survivability = app.add_subcommand(
+      "survivability", "How long a robot standing still at random free places survives the moving obstacles");
+  survivability->add_option("scenarios", options.scenario_files, "Scenario files (TOML; sweeps give each count)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  survivability->add_option("--out", options.out, "Output folder: survivability.csv, .md and figures/")->required();
+  survivability->add_option("--runs", options.survival.runs, "Run indices, each with its own obstacle motion")
+      ->capture_default_str()
+      ->check(whole_range(1, 100000));
+  survivability->add_option("--places", options.survival.places, "Random free places per run")
+      ->capture_default_str()
+      ->check(whole_range(1, 100000));
+  survivability->add_option("--horizon", options.survival.horizon_seconds, "Simulated seconds to watch each place")
+      ->capture_default_str()
+      ->check(finite_range(0, 1e5, false));
+  options.plots = replan::experiments::data_paths().plots();
+  survivability->callback([&options] { replan::experiments::write_survivability(options, std::cout); });
+}
+
 // Global, before or after the subcommand: the plugins load while the command line is read,
 // before any command runs.
 void add_plugins(CLI::App& app, std::vector<std::filesystem::path>& files) {
@@ -384,6 +405,8 @@ int main(int argc, char** argv) {
   add_export_ompl(app, export_folder, export_out);
   std::string described_planner;
   add_describe(app, described_planner);
+  replan::experiments::SurvivabilityOptions survivability_options;
+  add_survivability(app, survivability_options);
   add_listings(app);
   if (const auto name = unknown_subcommand(app, argc, argv)) {
     std::cerr << "replan: error: no command named '" << *name << "' (replan --help lists the commands)\n";

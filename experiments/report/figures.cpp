@@ -7,6 +7,7 @@
 
 #include "experiments/report/external_program.h"
 #include "experiments/report/figure_data.h"
+#include "experiments/report/gnuplot_runner.h"
 #include "experiments/report/report_latex.h"
 #include "experiments/report/report_summary.h"
 #include "experiments/report/report_thesis.h"
@@ -18,13 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A gnuplot string literal: single quotes, a quote written twice.
-std::string quoted(const std::string& text) {
-  std::string literal = "'";
-  for (const char c : text) literal += c == '\'' ? std::string("''") : std::string(1, c);
-  return literal + "'";
-}
-
 std::string styles_text(const std::vector<std::string>& planners) {
   std::string text;
   for (const std::string& planner : planners) {
@@ -32,32 +26,6 @@ std::string styles_text(const std::vector<std::string>& planners) {
   }
   return text;
 }
-
-class Gnuplot {
- public:
-  Gnuplot(fs::path plots, fs::path figures) : plots_(fs::absolute(plots)), figures_(std::move(figures)) {}
-
-  // Runs a script of experiments/report/plots/ in DIR/figures/ with these variables set.
-  void draw(const std::string& script, const std::vector<std::pair<std::string, std::string>>& variables) {
-    std::string settings = "plots=" + quoted(plots_.string());
-    for (const auto& [name, value] : variables) settings += "; " + name + "=" + quoted(value);
-    const fs::path log = figures_ / "gnuplot.log";
-    run_program({"gnuplot", "-e", settings, (plots_ / script).string()}, figures_, log);
-    // Each run replaces the log; keep all of them.
-    std::ifstream in(log, std::ios::binary);
-    log_ << "== " << script << ": " << settings << '\n' << in.rdbuf();
-  }
-
-  void write_log() const {
-    std::ofstream out(figures_ / "gnuplot.log", std::ios::binary | std::ios::trunc);
-    out << log_.str();
-  }
-
- private:
-  fs::path plots_;
-  fs::path figures_;
-  std::ostringstream log_;
-};
 
 }  // namespace
 
@@ -77,7 +45,7 @@ FigureList write_figures(const FigureOptions& options) {
 
   const fs::path figures = options.folder / "figures";
   fs::create_directories(figures / "data");
-  Gnuplot gnuplot(options.plots, figures);
+  GnuplotRunner gnuplot(options.plots, figures);
   FigureList list;
   for (const SweepFamily& sweep : sweep_families(summary, read_manifest(options.folder))) {
     std::vector<std::string> scenarios;

@@ -57,6 +57,11 @@ class World {
   const std::vector<bool>& revealed() const { return revealed_; }
   std::size_t moving_count() const { return motion_.size(); }
   geometry::Point moving_centre(std::size_t index) const { return motion_.centre(index); }
+  // The obstacle's square now and how it moved in the last tick (straight, at one speed).
+  geometry::Box moving_footprint(std::size_t index) const { return motion_.footprint(index); }
+  geometry::Point moving_displacement_last_tick(std::size_t index) const {
+    return motion_.displacement_last_tick(index);
+  }
   double moving_half_size() const { return moving_half_size_; }
   // Ids of moving obstacles follow the map's obstacles.
   geometry::ObstacleId moving_id(std::size_t index) const;
