@@ -8,6 +8,7 @@
 #include "experiments/report/report_latex.h"
 #include "experiments/report/report_markdown.h"
 #include "experiments/report/report_rankings.h"
+#include "experiments/report/report_standings.h"
 #include "experiments/report/report_summary.h"
 #include "experiments/report/report_thesis.h"
 #include "experiments/runner/column_dictionary.h"
@@ -59,12 +60,15 @@ void write_report(const ReportOptions& options) {
   write_summary_markdown(summary, thesis ? &*thesis : nullptr, runs_file, options.folder / "summary.md");
   const std::vector<RankingComparison> rankings =
       thesis ? compare_rankings(summary, *thesis) : std::vector<RankingComparison>{};
-  if (thesis) {
+  const std::vector<ScenarioStandings> standing = standings(summary);
+  {
     std::ofstream markdown(options.folder / "summary.md", std::ios::binary | std::ios::app);
-    write_rankings_markdown(rankings, markdown);
+    if (thesis) write_rankings_markdown(rankings, markdown);
+    write_standings_markdown(standing, markdown);
     if (!markdown.flush()) throw std::runtime_error((options.folder / "summary.md").string() + ": cannot be written");
   }
   write_rankings_latex(rankings, options.folder / "rankings.tex");
+  write_standings_latex(standing, options.folder / "standings.tex");
 
   const fs::path tables = options.folder / "tables";
   fs::create_directories(tables);

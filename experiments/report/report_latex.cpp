@@ -9,7 +9,33 @@
 namespace replan::experiments {
 namespace {
 
-std::string escape(const std::string& text) {
+std::string cell(const std::optional<double>& value, std::string (*format)(double)) {
+  return value ? format(*value) : std::string("--");
+}
+
+std::string seconds(double value) { return fixed(value, 2); }
+
+// '<' is a text-mode character only in some font encodings.
+std::string p_value(double p) {
+  const std::string text = p_value_text(p);
+  return text.starts_with('<') ? "$<$" + text.substr(1) : text;
+}
+
+std::string sanitized(const std::string& name) {
+  std::string safe = name;
+  std::ranges::replace_if(
+      safe,
+      [](char c) {
+        return !((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
+                 c == '.');
+      },
+      '_');
+  return safe;
+}
+
+}  // namespace
+
+std::string latex_escape(const std::string& text) {
   std::string escaped;
   for (const char c : text) {
     switch (c) {
@@ -39,32 +65,6 @@ std::string escape(const std::string& text) {
   return escaped;
 }
 
-std::string cell(const std::optional<double>& value, std::string (*format)(double)) {
-  return value ? format(*value) : std::string("--");
-}
-
-std::string seconds(double value) { return fixed(value, 2); }
-
-// '<' is a text-mode character only in some font encodings.
-std::string p_value(double p) {
-  const std::string text = p_value_text(p);
-  return text.starts_with('<') ? "$<$" + text.substr(1) : text;
-}
-
-std::string sanitized(const std::string& name) {
-  std::string safe = name;
-  std::ranges::replace_if(
-      safe,
-      [](char c) {
-        return !((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
-                 c == '.');
-      },
-      '_');
-  return safe;
-}
-
-}  // namespace
-
 std::string latex_table_name(const std::string& scenario) { return sanitized(scenario) + ".tex"; }
 
 void write_latex_table(const Summary& summary, const std::string& scenario, const std::filesystem::path& file) {
@@ -72,11 +72,11 @@ void write_latex_table(const Summary& summary, const std::string& scenario, cons
   out << "% Written by replan report from runs.csv; needs \\usepackage{booktabs}.\n"
          "\\begin{table}[htbp]\n\\centering\n"
          "\\caption{Results in \\texttt{"
-      << escape(scenario)
+      << latex_escape(scenario)
       << "}. Time to goal over the successful runs (mean $\\pm$ standard deviation, median, 95\\,\\% bootstrap "
          "interval of the mean); S.R.\\ w/o c.: success without contact; $p$: Wilcoxon signed-rank test of time "
          "against \\texttt{"
-      << escape(summary.reference) << "} on the runs where both reached the goal.}\n"
+      << latex_escape(summary.reference) << "} on the runs where both reached the goal.}\n"
       << "\\label{table:" << sanitized(scenario) << "}\n"
       << "\\begin{tabular}{lrrrrr@{\\,$\\pm$\\,}lrcrr}\n\\toprule\n"
       << "Algorithm & Runs & S.R.[\\%] & C.C. & N.N. & \\multicolumn{2}{c}{Time[s]} & Median[s] & 95\\,\\% CI[s] & "
@@ -84,7 +84,7 @@ void write_latex_table(const Summary& summary, const std::string& scenario, cons
   for (const PlannerSummary& planner : summary.planners) {
     if (planner.scenario != scenario) continue;
     const auto& interval = planner.time_interval;
-    out << escape(planner.planner) << " & " << planner.runs << " & " << cell(planner.success_rate(), percent_text)
+    out << latex_escape(planner.planner) << " & " << planner.runs << " & " << cell(planner.success_rate(), percent_text)
         << " & " << cell(planner.collision_checks_mean, count_text) << " & " << cell(planner.lookups_mean, count_text)
         << " & " << cell(planner.time_mean, seconds) << " & " << cell(planner.time_std, seconds) << " & "
         << cell(planner.time_median, seconds) << " & "

@@ -9,6 +9,9 @@
 
 namespace replan::experiments {
 
+// Text set as it reads: LaTeX's special characters escaped.
+std::string latex_escape(const std::string& text);
+
 // The table's file name for a scenario: its name with characters other than letters,
 // digits, '-', '_' and '.' replaced by '_', and ".tex".
 std::string latex_table_name(const std::string& scenario);

@@ -31,19 +31,6 @@ std::optional<double> our_value(const PlannerSummary& planner, RankedMeasure mea
   return measure == RankedMeasure::time_to_goal ? planner.time_mean : planner.success_rate();
 }
 
-// Best first, ties sharing the best rank; a stable sort keeps tied planners in the
-// thesis's order.
-std::vector<RankedValue> ranked(std::vector<RankedValue> values, RankedMeasure measure) {
-  const bool ascending = lower_is_better(measure);
-  std::ranges::stable_sort(values, [ascending](const RankedValue& a, const RankedValue& b) {
-    return ascending ? a.value < b.value : a.value > b.value;
-  });
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    values[i].rank = (i > 0 && values[i].value == values[i - 1].value) ? values[i - 1].rank : i + 1;
-  }
-  return values;
-}
-
 RankingComparison compare(const std::string& scenario, const ThesisResults& results,
                           const std::map<std::string, const PlannerSummary*>& planners, RankedMeasure measure) {
   RankingComparison comparison;
@@ -99,8 +86,8 @@ RankingComparison compare(const std::string& scenario, const ThesisResults& resu
       comparison.pairs.push_back(pair);
     }
   }
-  comparison.thesis = ranked(std::move(thesis), measure);
-  comparison.ours = ranked(std::move(ours), measure);
+  comparison.thesis = ranked(std::move(thesis), lower_is_better(measure));
+  comparison.ours = ranked(std::move(ours), lower_is_better(measure));
   return comparison;
 }
 

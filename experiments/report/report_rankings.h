@@ -10,18 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "experiments/report/ranking.h"
 #include "experiments/report/report_summary.h"
 #include "experiments/report/report_thesis.h"
 
 namespace replan::experiments {
 
 enum class RankedMeasure { time_to_goal, success_rate };
-
-struct RankedValue {
-  std::string planner;  // ours
-  double value = 0;
-  std::size_t rank = 1;  // 1 is best; ties share the best rank of the tie (1, 1, 3)
-};
 
 // Two planners the thesis orders strictly, and what our runs say of them.
 struct RankedPair {
