@@ -13,7 +13,7 @@ option(REPLAN_WERROR "Treat warnings in replan's own code as errors" OFF)
 option(REPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REPLAN_BENCHMARKS "Build the Google Benchmark programs" ON)
 # libFuzzer targets for every reader (tests/fuzz, scripts/fuzz.sh); needs clang.
-option(REPLAN_FUZZ "Build the libFuzzer targets instead of the tests" OFF)
+option(REPLAN_FUZZ "Build the libFuzzer targets beside the tests" OFF)
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
@@ -118,8 +118,7 @@ install(FILES ${PROJECT_BINARY_DIR}/replanConfig.cmake ${PROJECT_BINARY_DIR}/rep
         DESTINATION ${REPLAN_INSTALL_CMAKEDIR})
 
 enable_testing()
+add_subdirectory(tests)
 if(REPLAN_FUZZ)
   add_subdirectory(tests/fuzz)
-else()
-  add_subdirectory(tests)
 endif()

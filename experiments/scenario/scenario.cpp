@@ -16,6 +16,18 @@ std::string_view to_string(Environment environment) {
   return "invalid";
 }
 
+std::string_view to_string(ContactRule rule) {
+  switch (rule) {
+    case ContactRule::counted:
+      return "counted";
+    case ContactRule::stop:
+      return "stop";
+    case ContactRule::fail:
+      return "fail";
+  }
+  return "invalid";
+}
+
 std::string_view to_string(ClockMode mode) {
   switch (mode) {
     case ClockMode::work:

@@ -27,6 +27,14 @@ enum class ClockMode {
   wall_clock,  // as in the thesis: the per-tick budget is real time; overruns stall the robot
 };
 
+// What touching an obstacle does to the robot. The thesis's S.R. ignores contacts (§4.3);
+// the other two make a contact cost what it would cost a real robot.
+enum class ContactRule {
+  counted,  // only the contact counters move (the thesis)
+  stop,     // the robot stands still for contact_stop_seconds while the world moves on
+  fail,     // the run ends at the first contact, as a failure
+};
+
 struct MovingObstacles {
   int count = 0;  // the thesis's dynamic setting has 30
   // "The same size of the robot" (thesis §4.1.1): 10 x 10 squares.
@@ -77,6 +85,8 @@ struct Scenario {
   double work_per_tick = 2000;
   double wall_seconds_per_tick = 0.05;  // real-time mode: the tick itself
   double cutoff_seconds = 300;          // the thesis's five minutes (§4.3)
+  ContactRule contact = ContactRule::counted;
+  double contact_stop_seconds = 1;  // ContactRule::stop: a shaken robot's pause
 
   int runs = 100;  // per planner, as in the thesis
   std::uint64_t seed = 1;
@@ -88,5 +98,6 @@ struct Scenario {
 
 std::string_view to_string(Environment environment);
 std::string_view to_string(ClockMode mode);
+std::string_view to_string(ContactRule rule);
 
 }  // namespace replan::experiments

@@ -189,6 +189,7 @@ std::vector<ScenarioKey> make_scenario_keys() {
   constexpr std::array environments = {Environment::static_map, Environment::dynamic, Environment::partially_known,
                                        Environment::unknown};
   constexpr std::array clocks = {ClockMode::work, ClockMode::wall_clock};
+  constexpr std::array contact_rules = {ContactRule::counted, ContactRule::stop, ContactRule::fail};
   constexpr std::array indices = {geometry::NearestNeighborsKind::brute_force, geometry::NearestNeighborsKind::kd_tree,
                                   geometry::NearestNeighborsKind::logarithmic};
   return {
@@ -235,6 +236,15 @@ std::vector<ScenarioKey> make_scenario_keys() {
           "cutoff_seconds", Sign::positive, [](auto& s) -> auto& { return s.cutoff_seconds; },
           "A run that has not reached the goal after this many simulated seconds fails: the thesis's five minutes "
           "(section 4.3)."),
+      choice_key(
+          "contact", contact_rules, [](auto& s) -> auto& { return s.contact; },
+          "What touching an obstacle does: counted (the default and the thesis's reading, section 4.3: only the "
+          "contact counters move), stop (the robot stands still for contact_stop_seconds while the world moves on "
+          "and the planner keeps planning) or fail (the run ends at the first contact, as a failure)."),
+      number_key(
+          "contact_stop_seconds", Sign::positive, [](auto& s) -> auto& { return s.contact_stop_seconds; },
+          "With contact = \"stop\": simulated seconds the robot stands still after each new contact; a second is "
+          "about what a robot takes to stop, check itself and start again."),
       integer_key(
           "runs", 1, [](auto& s) -> auto& { return s.runs; },
           "Runs per planner: 100, as in the thesis (section 4.3); at most 10^6.", max_runs),

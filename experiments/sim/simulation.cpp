@@ -51,6 +51,11 @@ RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescript
   const auto wall_budget = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(scenario.wall_seconds_per_tick));
   std::uint64_t ticks_stalled_by_overrun = 0;
+  // ContactRule::stop: ticks the robot still stands after its last new contact.
+  const auto ticks_per_contact_stop =
+      static_cast<std::uint64_t>(std::ceil(scenario.contact_stop_seconds / scenario.tick_seconds));
+  std::uint64_t ticks_stopped_by_contact = 0;
+  bool ended_by_contact = false;
   std::vector<geometry::Point> robot_path{world.robot()};
   std::vector<std::vector<geometry::Point>> trails(world.moving_count());
   const auto record_trails = [&] {
@@ -94,27 +99,34 @@ RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescript
         plan_in_time = stall.moves_this_tick;
         ticks_stalled_by_overrun = stall.further_ticks;
       }
-      if (plan_in_time && planning->may_advance()) {
+      if (plan_in_time && planning->may_advance() && ticks_stopped_by_contact == 0) {
         driven = planning->advance_robot(step);
         moved = driven.back() != world.robot();
       }
     }
+    if (ticks_stopped_by_contact > 0) --ticks_stopped_by_contact;
     const RobotMotion motion = drive(driven, step);
     if (outputs.trace) write_trace_pieces(motion, record.ticks + 1, world.now(), scenario.tick_seconds, *outputs.trace);
     for (const RobotMotion::Piece& piece : motion.pieces()) {
       record.path_length += geometry::distance(piece.motion.source, piece.motion.target);
     }
+    const std::size_t contacts_before = world.contacts().size();
     world.advance(motion);
     ++record.ticks;
+    if (world.contacts().size() > contacts_before) {
+      ended_by_contact = scenario.contact == ContactRule::fail;
+      if (scenario.contact == ContactRule::stop) ticks_stopped_by_contact = ticks_per_contact_stop;
+    }
     if (!moved && world.robot() != goal) record.stalled_seconds += scenario.tick_seconds;
     robot_path.push_back(world.robot());
     record_trails();
     if (outputs.trace) write_trace_row(world, record.ticks, moved, *outputs.trace);
     if (outputs.replay) outputs.replay->record_tick(world, *planning, lookups.lookups);
+    if (ended_by_contact) break;
   }
   if (outputs.replay) outputs.replay->finish(world, *planning);
 
-  record.success = world.robot() == goal;
+  record.success = world.robot() == goal && !ended_by_contact;
   if (record.success) record.time_to_goal = world.now();
   record.contacts = world.contacts().size();
   if (!world.contacts().empty()) record.first_contact_time = world.contacts().front().time;

@@ -179,6 +179,8 @@ TEST_CASE("every key lands in its own field", "[scenario]") {
   CHECK(scenario.work_per_tick == 5000);
   CHECK(scenario.wall_seconds_per_tick == 0.02);
   CHECK(scenario.cutoff_seconds == 60);
+  CHECK(scenario.contact == ContactRule::stop);
+  CHECK(scenario.contact_stop_seconds == 0.5);
   CHECK(scenario.runs == 3);
   CHECK(scenario.seed == 42);
   CHECK(scenario.nearest_neighbors == NearestNeighborsKind::kd_tree);
@@ -193,14 +195,14 @@ TEST_CASE("every key lands in its own field", "[scenario]") {
   const auto& multi_stage = scenario.planner_parameters.at("multi-stage");
   REQUIRE(multi_stage.size() == 2);
   CHECK(std::get<std::int64_t>(multi_stage.at("restart_seconds").value) == 1);
-  CHECK(multi_stage.at("restart_seconds").line == 26);
+  CHECK(multi_stage.at("restart_seconds").line == 28);
   CHECK(std::get<bool>(multi_stage.at("verbose").value));
-  CHECK(multi_stage.at("verbose").line == 27);
+  CHECK(multi_stage.at("verbose").line == 29);
   const auto& drrt = scenario.planner_parameters.at("drrt");
   CHECK(std::get<double>(drrt.at("waypoint_probability").value) == 0.4);
-  CHECK(drrt.at("waypoint_probability").line == 30);
+  CHECK(drrt.at("waypoint_probability").line == 32);
   CHECK(std::get<std::string>(drrt.at("variant").value) == "adv");
-  CHECK(drrt.at("variant").line == 31);
+  CHECK(drrt.at("variant").line == 33);
   // Every key differs from its default, so each key was checked above.
   const std::vector<std::string> read = key_values(scenario);
   const std::vector<std::string> defaults = key_values(Scenario{});

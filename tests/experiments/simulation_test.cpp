@@ -153,3 +153,32 @@ TEST_CASE("the baseline reaches the goal on the static maps without contact", "[
     CHECK(successes >= 98);
   }
 }
+
+TEST_CASE("a contact counts, stops the robot for a while or ends the run, as the scenario says", "[simulation]") {
+  Scenario scenario = dynamic_map1();
+  scenario.moving.count = 50;
+  // The first run among ten in which the baseline touches a moving obstacle.
+  RunRecord counted;
+  int run = 0;
+  for (; run < 10; ++run) {
+    counted = simulate_run(scenario, baseline(), run);
+    if (counted.contacts > 0) break;
+  }
+  REQUIRE(counted.contacts > 0);
+  const double first_contact = *counted.first_contact_time;
+
+  scenario.contact = ContactRule::fail;
+  const RunRecord failed = simulate_run(scenario, baseline(), run);
+  // Everything up to the contact is the same run; it ends in the tick of the contact.
+  CHECK_FALSE(failed.success);
+  CHECK(failed.contacts == 1);
+  CHECK(failed.first_contact_time == first_contact);
+  CHECK(failed.ticks == static_cast<std::uint64_t>(std::ceil(first_contact / scenario.tick_seconds)));
+
+  scenario.contact = ContactRule::stop;
+  scenario.contact_stop_seconds = 2;
+  const RunRecord stopped = simulate_run(scenario, baseline(), run);
+  CHECK(stopped.first_contact_time == first_contact);
+  // It stood still for the two seconds after its first contact at least.
+  CHECK(stopped.stalled_seconds >= counted.stalled_seconds + 2 - 1e-9);
+}
