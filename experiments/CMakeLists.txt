@@ -20,6 +20,7 @@ target_link_libraries(replan_sim PRIVATE nlohmann_json::nlohmann_json)
 replan_layer(replan_runner ${here}/runner replan_sim Threads::Threads)
 target_link_libraries(replan_runner PRIVATE PkgConfig::TOMLPLUSPLUS)
 replan_layer(replan_report ${here}/report replan_runner)
+target_link_libraries(replan_report PRIVATE PkgConfig::TOMLPLUSPLUS)  # the claims file
 
 # The program version an output folder's manifest records and --version prints: `git
 # describe --always --dirty` at every build, not only when CMake configures, so an edit

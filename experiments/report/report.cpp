@@ -5,6 +5,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "experiments/report/claims_evaluation.h"
+#include "experiments/report/claims_reader.h"
+#include "experiments/report/claims_writers.h"
 #include "experiments/report/report_latex.h"
 #include "experiments/report/report_markdown.h"
 #include "experiments/report/report_rankings.h"
@@ -45,7 +48,8 @@ const std::vector<ColumnEntry>& summary_file_dictionary() {
 void write_report(const ReportOptions& options) {
   namespace fs = std::filesystem;
   const fs::path runs_file = options.folder / "runs.csv";
-  const Summary summary = summarize(read_run_results(runs_file), options.reference);
+  const std::vector<RunResult> runs = read_run_results(runs_file);
+  const Summary summary = summarize(runs, options.reference);
   write_summary_csv(summary, options.folder / "summary.csv");
   write_column_dictionary(
       options.folder,
@@ -65,6 +69,15 @@ void write_report(const ReportOptions& options) {
     if (!markdown.flush()) throw std::runtime_error((options.folder / "summary.md").string() + ": cannot be written");
   }
   write_rankings_latex(rankings, options.folder / "rankings.tex");
+  if (!options.thesis_reference.empty() && fs::exists(options.thesis_reference / "claims.toml")) {
+    const std::vector<ClaimResult> claims =
+        evaluate_claims(read_claims(options.thesis_reference / "claims.toml"), runs);
+    write_claims_csv(claims, options.folder / "claims.csv");
+    std::ofstream markdown(options.folder / "summary.md", std::ios::binary | std::ios::app);
+    write_claims_markdown(claims, markdown);
+    if (!markdown.flush()) throw std::runtime_error((options.folder / "summary.md").string() + ": cannot be written");
+    write_claims_latex(claims, options.folder / "claims.tex");
+  }
 
   const fs::path tables = options.folder / "tables";
   fs::create_directories(tables);

@@ -43,6 +43,19 @@ double quantile_of_sorted(const std::vector<double>& sorted, double q) {
   return sorted[below] + fraction * (sorted[above] - sorted[below]);
 }
 
+void check_bootstrap_settings(const BootstrapSettings& settings) {
+  if (settings.resamples < 1 || !(settings.confidence > 0 && settings.confidence < 1)) {
+    throw std::invalid_argument("bootstrap needs at least one resample and a confidence in (0, 1)");
+  }
+}
+
+// The (1 ± confidence) / 2 quantiles of the resampled statistics.
+ConfidenceInterval percentile_interval(std::vector<double> statistics, double confidence) {
+  std::ranges::sort(statistics);
+  const double tail = (1 - confidence) / 2;
+  return ConfidenceInterval{quantile_of_sorted(statistics, tail), quantile_of_sorted(statistics, 1 - tail)};
+}
+
 }  // namespace
 
 std::optional<double> mean(std::span<const double> values) {
@@ -68,9 +81,7 @@ std::optional<double> median(std::span<const double> values) {
 std::optional<ConfidenceInterval> bootstrap_mean_interval(std::span<const double> values,
                                                           const BootstrapSettings& settings) {
   if (values.empty()) return std::nullopt;
-  if (settings.resamples < 1 || !(settings.confidence > 0 && settings.confidence < 1)) {
-    throw std::invalid_argument("bootstrap needs at least one resample and a confidence in (0, 1)");
-  }
+  check_bootstrap_settings(settings);
   Random random(settings.seed);
   std::vector<double> means;
   means.reserve(static_cast<std::size_t>(settings.resamples));
@@ -79,9 +90,35 @@ std::optional<ConfidenceInterval> bootstrap_mean_interval(std::span<const double
     for (std::size_t i = 0; i < values.size(); ++i) sum += values[random.below(values.size())];
     means.push_back(sum / static_cast<double>(values.size()));
   }
-  std::ranges::sort(means);
-  const double tail = (1 - settings.confidence) / 2;
-  return ConfidenceInterval{quantile_of_sorted(means, tail), quantile_of_sorted(means, 1 - tail)};
+  return percentile_interval(std::move(means), settings.confidence);
+}
+
+std::optional<ConfidenceInterval> bootstrap_two_sample_interval(std::span<const double> first,
+                                                                std::span<const double> second, bool paired,
+                                                                const TwoSampleStatistic& statistic,
+                                                                const BootstrapSettings& settings) {
+  if (paired && first.size() != second.size()) throw std::invalid_argument("a paired bootstrap needs paired samples");
+  if (first.empty() || second.empty()) return std::nullopt;
+  check_bootstrap_settings(settings);
+  Random random(settings.seed);
+  std::vector<double> statistics;
+  statistics.reserve(static_cast<std::size_t>(settings.resamples));
+  std::vector<double> resampled_first(first.size());
+  std::vector<double> resampled_second(second.size());
+  for (int resample = 0; resample < settings.resamples; ++resample) {
+    if (paired) {
+      for (std::size_t i = 0; i < first.size(); ++i) {
+        const std::size_t pair = random.below(first.size());
+        resampled_first[i] = first[pair];
+        resampled_second[i] = second[pair];
+      }
+    } else {
+      for (double& value : resampled_first) value = first[random.below(first.size())];
+      for (double& value : resampled_second) value = second[random.below(second.size())];
+    }
+    statistics.push_back(statistic(resampled_first, resampled_second));
+  }
+  return percentile_interval(std::move(statistics), settings.confidence);
 }
 
 std::optional<WilcoxonResult> wilcoxon_signed_rank(std::span<const double> first, std::span<const double> second) {

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 
@@ -33,6 +34,18 @@ struct BootstrapSettings {
 // their means, interpolated linearly between order statistics.
 std::optional<ConfidenceInterval> bootstrap_mean_interval(std::span<const double> values,
                                                           const BootstrapSettings& settings = {});
+
+// A statistic of two samples, such as the ratio of their means.
+using TwoSampleStatistic = std::function<double(std::span<const double>, std::span<const double>)>;
+
+// The percentile bootstrap interval of statistic(first, second), as above. Paired (the
+// same length, first[i] and second[i] from one run): each resample draws pair indices
+// with replacement. Unpaired: each resample draws first's values, then second's, each
+// with replacement from its own. nullopt when either sample is empty.
+std::optional<ConfidenceInterval> bootstrap_two_sample_interval(std::span<const double> first,
+                                                                std::span<const double> second, bool paired,
+                                                                const TwoSampleStatistic& statistic,
+                                                                const BootstrapSettings& settings = {});
 
 struct WilcoxonResult {
   std::size_t pairs = 0;    // pairs given

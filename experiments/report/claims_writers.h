@@ -1,0 +1,22 @@
+// The claims' verdicts as the report writes them: claims.csv (one row per comparison), a
+// section of summary.md and claims.tex (one row per claim, for the paper).
+#pragma once
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "experiments/report/claims_evaluation.h"
+
+namespace replan::experiments {
+
+// What the claim says of the ratio, in words: "a / b < 0.67", "a / b in [1.45, 1.65]".
+std::string claim_form_text(const Claim& claim);
+
+void write_claims_csv(const std::vector<ClaimResult>& results, const std::filesystem::path& file);
+void write_claims_markdown(const std::vector<ClaimResult>& results, std::ostream& out);
+// A longtable (booktabs): section, words and form, verdict, the settings where it holds.
+void write_claims_latex(const std::vector<ClaimResult>& results, const std::filesystem::path& file);
+
+}  // namespace replan::experiments

@@ -1,0 +1,248 @@
+// The claims' evaluation on hand-made runs (tests/data/claims/), whose verdicts follow from
+// how the runs were made:
+//   m1, runs 0..9: base takes 10 + i s and 1000 + 100 i collision checks; half 0.5 x base,
+//     band 1.55 x, twice 2 x, same 1 x, each with base's C.C.; calm 30 + 0.5 i s.
+//   m2, runs 0..9: base 10 + i s, half 1.2 x base (slower on this map).
+//   s30, s40, s50, runs 0..9: adv reaches the goal in all of s30, all but run 9 of s40
+//     and none of s50; steady in all of them.
+// A paired resample of runs where a = k x b for every run has a ratio of means of exactly
+// k (sum k b / sum b), so those intervals are [k, k]. calm = 25 + base / 2, so the
+// deviations' ratio is 1/2 in every resample but one drawing a single run ten times
+// (0 / 0 = 1, probability 10^-9).
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "experiments/report/claims_evaluation.h"
+#include "experiments/report/claims_reader.h"
+#include "experiments/report/claims_writers.h"
+#include "experiments/report/report.h"
+#include "experiments/report/report_thesis.h"
+#include "experiments/runner/experiment_runs_file.h"
+#include "geometry/base/file_error.h"
+#include "planners/catalogue/planner_catalogue.h"
+#include "support/test_files.h"
+
+namespace fs = std::filesystem;
+using namespace replan::experiments;
+using replan::test_support::contents;
+using replan::test_support::fresh_folder;
+using replan::test_support::source;
+using Verdict = ClaimResult::Verdict;
+using Outcome = ClaimComparison::Outcome;
+
+namespace {
+
+std::vector<ClaimResult> fixture_results() {
+  std::vector<RunResult> runs = read_run_results(source("tests/data/claims/runs-maps.csv"));
+  const std::vector<RunResult> sweep = read_run_results(source("tests/data/claims/runs-sweep.csv"));
+  runs.insert(runs.end(), sweep.begin(), sweep.end());
+  return evaluate_claims(read_claims(source("tests/data/claims/claims.toml")), runs);
+}
+
+const ClaimResult& result(const std::vector<ClaimResult>& results, const std::string& id) {
+  for (const ClaimResult& candidate : results) {
+    if (candidate.claim.id == id) return candidate;
+  }
+  FAIL("no claim " << id);
+  throw std::logic_error("unreachable");
+}
+
+std::string claims_error(const std::string& text) {
+  const fs::path folder = fresh_folder("claims-reader");
+  const fs::path file = folder / "claims.toml";
+  std::ofstream(file, std::ios::binary) << text;
+  try {
+    read_claims(file);
+  } catch (const replan::FileError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+constexpr const char* good_head = "[[claim]]\nid = \"x\"\nsection = \"1\"\nwords = \"w\"\nmetric = \"time\"\n";
+
+}  // namespace
+
+TEST_CASE("a claim of less time holds when every run's ratio is below 1, with the exact paired test", "[claims]") {
+  const auto results = fixture_results();
+  const ClaimResult& claim = result(results, "less-holds");
+  CHECK(claim.verdict == Verdict::holds);
+  REQUIRE(claim.comparisons.size() == 1);
+  const ClaimComparison& comparison = claim.comparisons[0];
+  CHECK(comparison.paired);
+  CHECK(comparison.a_values == 10);
+  CHECK(*comparison.effect == Approx(0.5));
+  CHECK(comparison.interval->low == Approx(0.5));
+  CHECK(comparison.interval->high == Approx(0.5));
+  // All ten differences negative and distinct: W+ = 0, p = 2 / 2^10.
+  REQUIRE(comparison.test);
+  CHECK(comparison.test->exact);
+  CHECK(comparison.test->w_plus == 0);
+  CHECK(comparison.test->p_two_sided == Approx(2.0 / 1024));
+  CHECK(claim.settings_held == std::vector<std::string>{"m1"});
+}
+
+TEST_CASE("a claim that holds on one map only is PARTLY, naming that map", "[claims]") {
+  const auto results = fixture_results();
+  const ClaimResult& claim = result(results, "one-map");
+  CHECK(claim.verdict == Verdict::partly);
+  CHECK(claim.settings_held == std::vector<std::string>{"m1"});
+  REQUIRE(claim.comparisons.size() == 2);
+  CHECK(claim.comparisons[1].setting == "m2");
+  CHECK(*claim.comparisons[1].effect == Approx(1.2));
+  CHECK(claim.comparisons[1].outcome == Outcome::fails);
+}
+
+TEST_CASE("a tie does not hold: an interval that reaches the threshold fails the claim", "[claims]") {
+  const auto results = fixture_results();
+  const ClaimResult& time_tie = result(results, "tie");
+  CHECK(time_tie.verdict == Verdict::fails);
+  CHECK(time_tie.comparisons[0].interval->low == 1);
+  CHECK(time_tie.comparisons[0].interval->high == 1);
+  CHECK_FALSE(time_tie.comparisons[0].test);  // no difference is nonzero
+  CHECK(time_tie.settings_held.empty());
+  CHECK(result(results, "cc-tie").verdict == Verdict::fails);
+  // 0.5 is below 1 but not below the claim's 0.4.
+  CHECK(result(results, "threshold").verdict == Verdict::fails);
+}
+
+TEST_CASE("a ratio claim holds inside its band and fails outside it", "[claims]") {
+  const auto results = fixture_results();
+  CHECK(result(results, "band-inside").verdict == Verdict::holds);
+  CHECK(*result(results, "band-inside").comparisons[0].effect == Approx(1.55));
+  CHECK(result(results, "band-outside").verdict == Verdict::fails);
+  CHECK(*result(results, "band-outside").comparisons[0].effect == Approx(2));
+  CHECK(result(results, "greater").verdict == Verdict::holds);
+}
+
+TEST_CASE("a claim of smaller spread compares sample deviations, without a paired test", "[claims]") {
+  const auto results = fixture_results();
+  const ClaimResult& claim = result(results, "spread");
+  CHECK(claim.verdict == Verdict::holds);
+  CHECK(*claim.comparisons[0].effect == Approx(0.5));
+  CHECK(claim.comparisons[0].interval->high == Approx(0.5));
+  CHECK_FALSE(claim.comparisons[0].test);
+}
+
+TEST_CASE("pooled settings are one comparison, matched planners pair by position, missing runs are no data",
+          "[claims]") {
+  const auto results = fixture_results();
+  const ClaimResult& pooled = result(results, "pooled");
+  REQUIRE(pooled.comparisons.size() == 1);
+  CHECK(pooled.comparisons[0].setting == "m1 + m2");
+  CHECK(pooled.comparisons[0].a_values == 20);
+  // (0.5 + 1.2) x 145 over 2 x 145.
+  CHECK(*pooled.comparisons[0].effect == Approx(0.85));
+
+  const ClaimResult& matched = result(results, "matched");
+  REQUIRE(matched.comparisons.size() == 2);
+  CHECK(matched.comparisons[0].b == "base");
+  CHECK(matched.comparisons[0].outcome == Outcome::holds);
+  CHECK(matched.comparisons[1].a == "band");
+  CHECK(matched.comparisons[1].b == "same");
+  CHECK(matched.comparisons[1].outcome == Outcome::fails);
+  CHECK(matched.verdict == Verdict::partly);
+  CHECK(matched.settings_held.empty());
+
+  const ClaimResult& missing = result(results, "no-data");
+  CHECK(missing.verdict == Verdict::no_data);
+  CHECK(missing.comparisons[0].outcome == Outcome::no_data);
+  CHECK_FALSE(missing.comparisons[0].interval);
+}
+
+TEST_CASE("a drop compares a planner's success with its baseline setting, unpaired", "[claims]") {
+  const auto results = fixture_results();
+  const ClaimResult& claim = result(results, "drop-partly");
+  REQUIRE(claim.comparisons.size() == 4);
+  for (const ClaimComparison& comparison : claim.comparisons) {
+    CHECK_FALSE(comparison.paired);
+    CHECK_FALSE(comparison.test);
+    CHECK(comparison.b_setting == "s30");
+  }
+  // adv in s40: 90 % against 100 %; a third of the resamples draw no failure, so the
+  // interval reaches 1: not a clear drop.
+  CHECK(claim.comparisons[0].setting == "s40");
+  CHECK(claim.comparisons[0].a == "adv");
+  CHECK(*claim.comparisons[0].effect == Approx(0.9));
+  CHECK(claim.comparisons[0].interval->high == 1);
+  CHECK(claim.comparisons[0].outcome == Outcome::fails);
+  CHECK(claim.comparisons[1].a == "steady");  // 100 % in each: a tie
+  CHECK(claim.comparisons[1].outcome == Outcome::fails);
+  // adv in s50: nothing against everything.
+  CHECK(claim.comparisons[2].setting == "s50");
+  CHECK(claim.comparisons[2].a == "adv");
+  CHECK(claim.comparisons[2].interval->high == 0);
+  CHECK(claim.comparisons[2].outcome == Outcome::holds);
+  CHECK(claim.comparisons[3].outcome == Outcome::fails);
+  CHECK(claim.verdict == Verdict::partly);
+  CHECK(claim.settings_held.empty());
+  CHECK(result(results, "drop-holds").verdict == Verdict::holds);
+}
+
+TEST_CASE("the same runs give the same intervals, whatever the order of runs.csv", "[claims]") {
+  std::vector<RunResult> runs = read_run_results(source("tests/data/claims/runs-sweep.csv"));
+  const std::vector<Claim> claims = read_claims(source("tests/data/claims/claims.toml"));
+  const auto first = evaluate_claims(claims, runs);
+  std::ranges::reverse(runs);
+  const auto second = evaluate_claims(claims, runs);
+  const auto& a = result(first, "drop-partly").comparisons[0].interval;
+  const auto& b = result(second, "drop-partly").comparisons[0].interval;
+  CHECK(a->low == b->low);
+  CHECK(a->high == b->high);
+}
+
+TEST_CASE("a bad claims file is refused naming its line and the problem", "[claims]") {
+  using Catch::Matchers::Contains;
+  CHECK_THAT(
+      claims_error(std::string(good_head) + "kind = \"less\"\na = \"x\"\nb = \"y\"\nsettings = \"m\"\nbogus = 1\n"),
+      Contains("claims.toml:10: unknown key 'bogus'"));
+  CHECK_THAT(claims_error(std::string(good_head) + "kind = \"fewer\"\n"), Contains(":6: kind 'fewer' is none of"));
+  CHECK_THAT(claims_error(std::string(good_head) + "kind = \"ratio\"\na = \"x\"\nb = \"y\"\nsettings = \"m\"\n"
+                                                   "ratio = 1.5\n"),
+             Contains(":1: claim needs tolerance"));
+  CHECK_THAT(claims_error(std::string(good_head) + "kind = \"drop\"\na = \"x\"\nsettings = \"m\"\nb = \"y\"\n"),
+             Contains(":9: b does not belong here"));
+  CHECK_THAT(claims_error(std::string(good_head) +
+                          "kind = \"less\"\na = [\"x\", \"z\"]\nb = \"y\"\nsettings = \"m\"\nmatched = true\n"),
+             Contains(":10: matched needs a and b of the same length"));
+  CHECK_THAT(claims_error(std::string(good_head) + "kind = \"less\"\na = [\"x\", \"x\"]\n"),
+             Contains(":7: a names 'x' twice"));
+  CHECK_THAT(claims_error(std::string(good_head) + "kind = \"less\"\na = \"x\"\nb = \"y\"\nsettings = \"m\"\n" +
+                          good_head + "kind = \"less\"\na = \"x\"\nb = \"y\"\nsettings = \"m\"\n"),
+             Contains(":10: claim id 'x' is used twice"));
+  CHECK_THAT(claims_error("title = 1\n"), Contains(":1: unknown key 'title'"));
+  CHECK_THAT(claims_error("[[claim]\n"), Contains("claims.toml:1:"));
+}
+
+TEST_CASE("the thesis's claims file reads, names our planners and the thesis's settings", "[claims]") {
+  const std::vector<Claim> claims = read_claims(source("data/reference/claims.toml"));
+  CHECK(claims.size() >= 15);
+  const ThesisReference thesis(source("data/reference"));
+  for (const Claim& claim : claims) {
+    INFO(claim.id);
+    for (const auto* names : {&claim.a, &claim.b}) {
+      for (const std::string& planner : *names) CHECK(replan::planners::find_planner(planner));
+    }
+    for (const std::string& setting : claim.settings) CHECK(thesis.for_scenario(setting));
+    if (claim.baseline) CHECK(thesis.for_scenario(*claim.baseline));
+  }
+}
+
+TEST_CASE("replan report writes claims.csv, a section of summary.md and claims.tex", "[claims]") {
+  const fs::path folder = fresh_folder("claims-report");
+  fs::copy_file(source("tests/data/claims/runs-maps.csv"), folder / "runs.csv");
+  ReportOptions options;
+  options.folder = folder;
+  options.thesis_reference = source("tests/data/claims");
+  write_report(options);
+  const std::string csv = contents(folder / "claims.csv");
+  CHECK(csv.starts_with("claim,section,verdict,"));
+  CHECK_THAT(csv,
+             Catch::Matchers::Contains("one-map,1,PARTLY,time,less,mean time to goal of a / of b < 1,m2,half,base"));
+  const std::string markdown = contents(folder / "summary.md");
+  CHECK_THAT(markdown, Catch::Matchers::Contains("## The thesis's claims in our runs"));
+  CHECK_THAT(markdown, Catch::Matchers::Contains("| one-map | 1 | “half is faster than base on both maps” |"));
+  CHECK_THAT(contents(folder / "claims.tex"), Catch::Matchers::Contains("\\begin{longtable}"));
+}
