@@ -94,6 +94,31 @@ std::string latex_text(const std::string& text) {
 
 }  // namespace
 
+const std::vector<ColumnEntry>& claims_file_dictionary() {
+  static const std::vector<ColumnEntry> columns{
+      {"claim", "", "the claim's id in claims.toml"},
+      {"section", "", "the thesis's section it is in"},
+      {"verdict", "", "the claim's: HOLDS, PARTLY, FAILS or NO DATA (the same on each of its rows)"},
+      {"metric", "", "what is compared: time, time_std, collision_checks, lookups or success_rate"},
+      {"kind", "", "less, greater, ratio or drop"},
+      {"form", "", "what the claim says of the ratio, in words"},
+      {"setting", "", "the scenario, or the pooled ones joined by ' + '"},
+      {"a", "", "the planner whose statistic is the numerator"},
+      {"b", "", "the planner of the denominator (for a drop, a again)"},
+      {"b_setting", "", "where b's runs are from: the setting, or a drop's baseline"},
+      {"paired", "", "yes when the runs are paired by scenario and run index"},
+      {"a_values", "count", "a's runs in the comparison (the pairs, when paired)"},
+      {"b_values", "count", "b's runs in the comparison"},
+      {"ratio", "ratio", "the statistic of a over that of b; empty without data"},
+      {"ci_low", "ratio", "lower end of the 95 % percentile bootstrap interval of the ratio"},
+      {"ci_high", "ratio", "upper end of that interval"},
+      {"wilcoxon_z", "standard normal", "Wilcoxon signed-rank statistic of the pairs, normal approximation"},
+      {"wilcoxon_p", "probability", "its two-sided p-value, exact up to 50 nonzero differences"},
+      {"outcome", "", "this comparison's: holds, fails or no data"},
+  };
+  return columns;
+}
+
 std::string claim_form_text(const Claim& claim) {
   const std::string ratio =
       metric_label(claim.metric) +

@@ -8,11 +8,17 @@
 #include <vector>
 
 #include "experiments/report/claims_evaluation.h"
+#include "experiments/runner/column_dictionary.h"
 
 namespace replan::experiments {
 
 // What the claim says of the ratio, in words: "a / b < 0.67", "a / b in [1.45, 1.65]".
 std::string claim_form_text(const Claim& claim);
+
+// claims.csv's columns, in order, for COLUMNS.md.
+const std::vector<ColumnEntry>& claims_file_dictionary();
+inline constexpr const char* claims_file_description =
+    "One row per comparison of a claim of the thesis (data/reference/claims.toml), written by `replan report`.";
 
 void write_claims_csv(const std::vector<ClaimResult>& results, const std::filesystem::path& file);
 void write_claims_markdown(const std::vector<ClaimResult>& results, std::ostream& out);

@@ -51,10 +51,13 @@ void write_report(const ReportOptions& options) {
   const std::vector<RunResult> runs = read_run_results(runs_file);
   const Summary summary = summarize(runs, options.reference);
   write_summary_csv(summary, options.folder / "summary.csv");
-  write_column_dictionary(
-      options.folder,
-      {{"runs.csv", runs_file_description, &runs_file_dictionary()},
-       {"summary.csv", "One row per (scenario, planner), written by `replan report`.", &summary_file_dictionary()}});
+  const fs::path claims_file = options.thesis_reference / "claims.toml";
+  const bool with_claims = !options.thesis_reference.empty() && fs::exists(claims_file);
+  std::vector<DictionarySection> dictionary{
+      {"runs.csv", runs_file_description, &runs_file_dictionary()},
+      {"summary.csv", "One row per (scenario, planner), written by `replan report`.", &summary_file_dictionary()}};
+  if (with_claims) dictionary.push_back({"claims.csv", claims_file_description, &claims_file_dictionary()});
+  write_column_dictionary(options.folder, dictionary);
 
   std::optional<ThesisReference> thesis;
   if (!options.thesis_reference.empty() && fs::exists(options.thesis_reference / "thesis.csv")) {
@@ -69,9 +72,8 @@ void write_report(const ReportOptions& options) {
     if (!markdown.flush()) throw std::runtime_error((options.folder / "summary.md").string() + ": cannot be written");
   }
   write_rankings_latex(rankings, options.folder / "rankings.tex");
-  if (!options.thesis_reference.empty() && fs::exists(options.thesis_reference / "claims.toml")) {
-    const std::vector<ClaimResult> claims =
-        evaluate_claims(read_claims(options.thesis_reference / "claims.toml"), runs);
+  if (with_claims) {
+    const std::vector<ClaimResult> claims = evaluate_claims(read_claims(claims_file), runs);
     write_claims_csv(claims, options.folder / "claims.csv");
     std::ofstream markdown(options.folder / "summary.md", std::ios::binary | std::ios::app);
     write_claims_markdown(claims, markdown);

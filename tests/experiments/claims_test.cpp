@@ -245,4 +245,9 @@ TEST_CASE("replan report writes claims.csv, a section of summary.md and claims.t
   CHECK_THAT(markdown, Catch::Matchers::Contains("## The thesis's claims in our runs"));
   CHECK_THAT(markdown, Catch::Matchers::Contains("| one-map | 1 | “half is faster than base on both maps” |"));
   CHECK_THAT(contents(folder / "claims.tex"), Catch::Matchers::Contains("\\begin{longtable}"));
+  // COLUMNS.md describes claims.csv's columns, in its order.
+  std::string header;
+  for (const ColumnEntry& column : claims_file_dictionary()) header += (header.empty() ? "" : ",") + column.name;
+  CHECK(csv.starts_with(header + "\n"));
+  CHECK_THAT(contents(folder / "COLUMNS.md"), Catch::Matchers::Contains("## claims.csv"));
 }
