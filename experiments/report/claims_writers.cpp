@@ -211,11 +211,13 @@ void write_claims_latex(const std::vector<ClaimResult>& results, const std::file
       << "\\midrule\n\\endhead\n";
   for (const ClaimResult& result : results) {
     const Claim& claim = result.claim;
-    out << latex_text(claim.section) << " & ``" << latex_text(claim.words)
+    // Ragged cells: the words and names are long and hyphenated; rows end with
+    // \tabularnewline, which \raggedright leaves alone.
+    out << latex_text(claim.section) << " & \\raggedright ``" << latex_text(claim.words)
         << "'' {\\scriptsize(a: " << latex_text(list_text(claim.a));
     if (!claim.b.empty()) out << "; b: " << latex_text(list_text(claim.b));
-    out << "; " << latex_text(claim_form_text(claim)) << ")} & " << verdict_name(result.verdict) << " & "
-        << latex_text(held_text(result)) << " \\\\\n";
+    out << "; " << latex_text(claim_form_text(claim)) << ")} & " << verdict_name(result.verdict) << " & \\raggedright "
+        << latex_text(held_text(result)) << " \\tabularnewline\n";
   }
   out << "\\bottomrule\n\\end{longtable}}\n";
   if (results.empty()) out << "No claims were evaluated.\n";
