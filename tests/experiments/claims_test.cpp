@@ -10,6 +10,7 @@
 // deviations' ratio is 1/2 in every resample but one drawing a single run ten times
 // (0 / 0 = 1, probability 10^-9).
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -64,6 +65,29 @@ std::string claims_error(const std::string& text) {
 constexpr const char* good_head = "[[claim]]\nid = \"x\"\nsection = \"1\"\nwords = \"w\"\nmetric = \"time\"\n";
 
 }  // namespace
+
+TEST_CASE("the two-sample bootstrap: pairs drawn together, samples on their own", "[claims]") {
+  const std::vector<double> first{1, 2, 3};
+  const std::vector<double> second{2, 4, 6};
+  const TwoSampleStatistic ratio = [](std::span<const double> a, std::span<const double> b) {
+    return claim_ratio(*mean(a), *mean(b));
+  };
+  // Paired, every resample keeps second = 2 x first: the ratio of means is 1/2 in each.
+  const auto paired = bootstrap_two_sample_interval(first, second, true, ratio);
+  CHECK(paired->low == Approx(0.5));
+  CHECK(paired->high == Approx(0.5));
+  // Unpaired, a resample may draw 3 from first and 2 from second (ratio 3/2) or 1 and 6
+  // (1/6): the interval lies within those and spans 1/2.
+  const auto unpaired = bootstrap_two_sample_interval(first, second, false, ratio);
+  CHECK(unpaired->low < 0.5);
+  CHECK(unpaired->high > 0.5);
+  CHECK(unpaired->low >= 1.0 / 6);
+  CHECK(unpaired->high <= 1.5);
+  CHECK_FALSE(bootstrap_two_sample_interval({}, second, false, ratio));
+  CHECK_THROWS_AS(bootstrap_two_sample_interval(first, std::vector<double>{1, 2}, true, ratio), std::invalid_argument);
+  CHECK(claim_ratio(0, 0) == 1);
+  CHECK(std::isinf(claim_ratio(1, 0)));
+}
 
 TEST_CASE("a claim of less time holds when every run's ratio is below 1, with the exact paired test", "[claims]") {
   const auto results = fixture_results();
