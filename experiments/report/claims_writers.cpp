@@ -173,17 +173,21 @@ void write_claims_markdown(const std::vector<ClaimResult>& results, std::ostream
          "with data holds, FAILS when none does, and is PARTLY true otherwise. p is the two-sided Wilcoxon "
          "signed-rank test on the same pairs.\n\n"
       << results.size() << " claims: " << counts[0] << " HOLDS, " << counts[2] << " PARTLY, " << counts[1] << " FAILS, "
-      << counts[3] << " NO DATA.\n\n"
-      << "| Claim | § | The thesis's words | Form | Verdict | Holds in |\n|:--|:--|:--|:--|:--|:--|\n";
+      << counts[3] << " NO DATA.\n";
+  // Runs of none of the thesis's settings: the claims say nothing of them.
+  if (counts[3] == results.size()) return;
+  out << "\n| Claim | § | The thesis's words | Form | Verdict | Holds in |\n|:--|:--|:--|:--|:--|:--|\n";
   for (const ClaimResult& result : results) {
     const Claim& claim = result.claim;
     out << "| " << claim.id << " | " << claim.section << " | “" << claim.words << "” | " << claim_form_text(claim)
         << " | **" << verdict_name(result.verdict) << "** | " << held_text(result) << " |\n";
   }
-  out << "\n### The comparisons\n\n| Claim | Setting | a | b | Ratio | 95 % CI | n | p | |\n"
+  out << "\n### The comparisons\n\nThose with data (claims.csv has every one); n counts the pairs, or each side's "
+         "runs when unpaired.\n\n| Claim | Setting | a | b | Ratio | 95 % CI | n | p | |\n"
          "|:--|:--|:--|:--|--:|--:|--:|--:|:--|\n";
   for (const ClaimResult& result : results) {
     for (const ClaimComparison& comparison : result.comparisons) {
+      if (comparison.outcome == ClaimComparison::Outcome::no_data) continue;
       const std::string b =
           comparison.b_setting == comparison.setting ? comparison.b : comparison.b + " in " + comparison.b_setting;
       const std::string n = comparison.paired

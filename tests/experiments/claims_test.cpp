@@ -54,12 +54,14 @@ std::string claims_error(const std::string& text) {
   const fs::path folder = fresh_folder("claims-reader");
   const fs::path file = folder / "claims.toml";
   std::ofstream(file, std::ios::binary) << text;
+  std::string message = "no error";
   try {
     read_claims(file);
   } catch (const replan::FileError& error) {
-    return error.what();
+    message = error.what();
   }
-  return "no error";
+  fs::remove_all(folder);
+  return message;
 }
 
 constexpr const char* good_head = "[[claim]]\nid = \"x\"\nsection = \"1\"\nwords = \"w\"\nmetric = \"time\"\n";
@@ -268,10 +270,18 @@ TEST_CASE("replan report writes claims.csv, a section of summary.md and claims.t
   const std::string markdown = contents(folder / "summary.md");
   CHECK_THAT(markdown, Catch::Matchers::Contains("## The thesis's claims in our runs"));
   CHECK_THAT(markdown, Catch::Matchers::Contains("| one-map | 1 | “half is faster than base on both maps” |"));
+  // runs-maps.csv has no sweep: the drops have no data, listed as claims but not as comparisons.
+  CHECK_THAT(markdown,
+             Catch::Matchers::Contains(
+                 "| drop-holds | 4 | “adv loses success at 50” | S.R. in the setting / in s30 < 1 | **NO DATA** |"));
+  CHECK_THAT(markdown, !Catch::Matchers::Contains("| drop-holds | s50 |"));
+  CHECK_THAT(markdown,
+             Catch::Matchers::Contains("| less-holds | m1 | half | base | 0.50 | 0.50 – 0.50 | 10 | 0.002 | holds |"));
   CHECK_THAT(contents(folder / "claims.tex"), Catch::Matchers::Contains("\\begin{longtable}"));
   // COLUMNS.md describes claims.csv's columns, in its order.
   std::string header;
   for (const ColumnEntry& column : claims_file_dictionary()) header += (header.empty() ? "" : ",") + column.name;
   CHECK(csv.starts_with(header + "\n"));
   CHECK_THAT(contents(folder / "COLUMNS.md"), Catch::Matchers::Contains("## claims.csv"));
+  fs::remove_all(folder);
 }
