@@ -5,6 +5,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "experiments/report/claims_evaluation.h"
+#include "experiments/report/claims_reader.h"
+#include "experiments/report/claims_writers.h"
 #include "experiments/report/report_latex.h"
 #include "experiments/report/report_markdown.h"
 #include "experiments/report/report_rankings.h"
@@ -46,12 +49,16 @@ const std::vector<ColumnEntry>& summary_file_dictionary() {
 void write_report(const ReportOptions& options) {
   namespace fs = std::filesystem;
   const fs::path runs_file = options.folder / "runs.csv";
-  const Summary summary = summarize(read_run_results(runs_file), options.reference);
+  const std::vector<RunResult> runs = read_run_results(runs_file);
+  const Summary summary = summarize(runs, options.reference);
   write_summary_csv(summary, options.folder / "summary.csv");
-  write_column_dictionary(
-      options.folder,
-      {{"runs.csv", runs_file_description, &runs_file_dictionary()},
-       {"summary.csv", "One row per (scenario, planner), written by `replan report`.", &summary_file_dictionary()}});
+  const fs::path claims_file = options.thesis_reference / "claims.toml";
+  const bool with_claims = !options.thesis_reference.empty() && fs::exists(claims_file);
+  std::vector<DictionarySection> dictionary{
+      {"runs.csv", runs_file_description, &runs_file_dictionary()},
+      {"summary.csv", "One row per (scenario, planner), written by `replan report`.", &summary_file_dictionary()}};
+  if (with_claims) dictionary.push_back({"claims.csv", claims_file_description, &claims_file_dictionary()});
+  write_column_dictionary(options.folder, dictionary);
 
   std::optional<ThesisReference> thesis;
   if (!options.thesis_reference.empty() && fs::exists(options.thesis_reference / "thesis.csv")) {
@@ -69,6 +76,14 @@ void write_report(const ReportOptions& options) {
   }
   write_rankings_latex(rankings, options.folder / "rankings.tex");
   write_standings_latex(standing, options.folder / "standings.tex");
+  if (with_claims) {
+    const std::vector<ClaimResult> claims = evaluate_claims(read_claims(claims_file), runs);
+    write_claims_csv(claims, options.folder / "claims.csv");
+    std::ofstream markdown(options.folder / "summary.md", std::ios::binary | std::ios::app);
+    write_claims_markdown(claims, markdown);
+    if (!markdown.flush()) throw std::runtime_error((options.folder / "summary.md").string() + ": cannot be written");
+    write_claims_latex(claims, options.folder / "claims.tex");
+  }
 
   const fs::path tables = options.folder / "tables";
   fs::create_directories(tables);
