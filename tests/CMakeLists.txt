@@ -139,7 +139,7 @@ if(OMPL_FOUND)
   add_cli_failure(ompl_unknown_planner_table "ompl_unknown_planner_table.toml:4: \\[planners.ompl:RRTMagic\\]: no OMPL"
                   run tests/data/scenarios/ompl_unknown_planner_table.toml --planner rrt-connect)
   add_test(NAME cli_list_planners_ompl COMMAND replan list-planners)
-  set_tests_properties(cli_list_planners_ompl PROPERTIES PASS_REGULAR_EXPRESSION "multistage\nompl:RRT\n")
+  set_tests_properties(cli_list_planners_ompl PROPERTIES PASS_REGULAR_EXPRESSION "multistage\n(.*\n)*ompl:RRT\n")
   add_cli_failure(ompl_unknown_parameter "ompl_unknown_parameter.toml:4: .*has no parameter 'rnage'"
                   run tests/data/scenarios/ompl_unknown_parameter.toml --planner ompl:RRTConnect)
   add_cli_failure(ompl_bad_motion_validation "ompl_bad_motion_validation.toml:4: .*must be one of \"certified\""

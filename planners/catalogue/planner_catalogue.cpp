@@ -6,6 +6,8 @@
 #include "planners/catalogue/plugin_loader.h"
 #include "planners/drrt/drrt.h"
 #include "planners/epn/epn.h"
+#include "planners/lattice/dstar_lite.h"
+#include "planners/lattice/potential_field.h"
 #include "planners/mprrt/mprrt.h"
 #include "planners/multistage/multistage.h"
 #include "planners/multistage/rrt_epn.h"
@@ -22,9 +24,20 @@ namespace replan::planners {
 
 const std::vector<PlannerDescription>& planner_catalogue() {
   static const std::vector<PlannerDescription> catalogue{
-      rrt_connect_description(), rrt_description(),        retraction_rrt_description(), errt_description(),
-      drrt_adv_description(),    drrt_noadv_description(), mprrt_adv_description(),      mprrt_noadv_description(),
-      ret_description(),         epn_description(),        rrt_epn_description(),        multistage_description(),
+      rrt_connect_description(),
+      rrt_description(),
+      retraction_rrt_description(),
+      errt_description(),
+      drrt_adv_description(),
+      drrt_noadv_description(),
+      mprrt_adv_description(),
+      mprrt_noadv_description(),
+      ret_description(),
+      epn_description(),
+      rrt_epn_description(),
+      multistage_description(),
+      dstar_lite_description(),
+      potential_field_description(),
   };
   return catalogue;
 }
