@@ -5,6 +5,7 @@
 #include "planners/core/parameter_table.h"
 #include "planners/core/post_process.h"
 #include "planners/lattice/cell_size_parameter.h"
+#include "planners/lattice/last_free_path.h"
 
 namespace replan::planners {
 namespace {
@@ -39,7 +40,7 @@ void DStarLite::plan(const PlanningContext& context, const Budget& budget) {
     return;
   }
   // Still repairing: the last path, if it is still free from where the robot is.
-  if (path_.empty() || path_.front() != context.robot || !path_.is_free(context.known)) path_ = Path({context.robot});
+  path_ = last_free_path(path_, context);
 }
 
 void DStarLite::append_tree_edges(std::vector<geometry::Segment>& out) const {

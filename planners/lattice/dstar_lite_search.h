@@ -1,7 +1,8 @@
-// D* Lite, Koenig & Likhachev, "D* Lite" (AAAI 2002), the basic version of its figure 1
-// (with the key modifier k_m of the robot's moves), searching the lattice backwards from
-// the goal so that the robot's moves and the world's changes repair it instead of
-// restarting it.
+// D* Lite, Koenig & Likhachev, "D* Lite" (AAAI 2002), in the paper's basic version (not
+// its optimised one), with the key modifier k_m of the robot's moves, searching the
+// lattice backwards from the goal so that the robot's moves and the world's changes repair
+// it instead of restarting it. The heuristic is the straight-line distance to the robot,
+// consistent on the lattice whose edges cost their lengths (the anchors' edges included).
 //
 // Departures from the paper:
 // - Edge costs come from the lattice, certified when first asked for; a vertex whose

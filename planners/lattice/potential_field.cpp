@@ -8,6 +8,7 @@
 #include "planners/core/parameter_table.h"
 #include "planners/core/post_process.h"
 #include "planners/lattice/cell_size_parameter.h"
+#include "planners/lattice/last_free_path.h"
 
 namespace replan::planners {
 namespace {
@@ -118,9 +119,7 @@ void PotentialField::plan(const PlanningContext& context, const Budget& budget) 
   if (!lattice_->invalidate(context.changes, context.known.robot_half_size()).empty()) wave_->restart();
   if (!lattice_->set_robot(context.robot).empty()) wave_->robot_moved();
   if (!wave_->reach_robot(context.known, budget)) {
-    if (path_.empty() || path_.front() != context.robot || !path_.is_free(context.known)) {
-      path_ = Path({context.robot});
-    }
+    path_ = last_free_path(path_, context);
     return;
   }
   descended_.clear();
