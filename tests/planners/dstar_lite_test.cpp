@@ -32,8 +32,9 @@ Box square(Point centre, double half) {
 struct Comparison {
   int ticks = 0;
   int agreed = 0;
-  int unreachable = 0;  // ticks where both found no path
-  int spread = 0;       // ticks whose repair needed more than one call
+  int unreachable = 0;   // ticks where both found no path
+  int spread = 0;        // ticks whose repair needed more than one call
+  int path_as_long = 0;  // ticks with a path whose free edges sum to the repaired cost
 };
 
 // Map 1 with its six hidden obstacles revealed one by one, eight moving squares on a random
@@ -96,7 +97,11 @@ Comparison compare_with_astar(double work_per_call) {
     if (std::isinf(search.cost_to_goal())) continue;
     std::vector<Point> points;
     for (const Lattice::Vertex v : search.path(known)) points.push_back(lattice.point(v));
+    if (points.empty()) continue;
     Path ahead(points);
+    if (ahead.is_free(known) && same_cost(ahead.length(), search.cost_to_goal())) {
+      ++result.path_as_long;
+    }
     ahead.advance(7.5);
     robot = ahead.front();
   }
@@ -109,6 +114,7 @@ TEST_CASE("D* Lite's repaired cost equals A* from scratch after every change of 
   const double work_per_call = GENERATE(1e12, 300.0);
   const Comparison result = compare_with_astar(work_per_call);
   CHECK(result.agreed == result.ticks);
+  CHECK(result.path_as_long == result.ticks - result.unreachable);
   // The walk did what it is for: the goal was cut off for a while, and the small budget
   // made repairs span several calls.
   CHECK(result.unreachable > 0);
