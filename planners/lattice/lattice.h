@@ -7,9 +7,9 @@
 // Edges are certified lazily, when a search first asks for their cost, and the answer is
 // cached until the known world changes near the edge: a free edge is forgotten when an
 // obstacle appears or moves onto its bounding box, a blocked one when a moving obstacle
-// leaves it (bookkeeping on the changed boxes, as DRRT's trimming, decided exactly and
-// uncounted; the new answer is counted when asked for). Searches learn from invalidate()
-// and set_robot() which vertices had an edge forgotten, to update them.
+// leaves it (an exact bounding-box test against the changed boxes, uncounted like DRRT's
+// culling of its edges; the new answer is a counted check when asked for). Searches learn
+// from invalidate() and set_robot() which vertices had an edge forgotten, to update them.
 //
 // Why the anchors: the robot drives the smoothed path, off the lattice, and the thesis's
 // goals are not lattice points; 4 x 4 rather than the 4 corners of the robot's cell, so
@@ -70,7 +70,7 @@ class Lattice {
   Vertex lattice_vertex(std::size_t column, std::size_t row) const {
     return static_cast<Vertex>(row * columns_ + column);
   }
-  // Where the edge's cached state is kept, or nullptr for the anchor-to-anchor edge.
+  // Where the cached state of the edge between neighbours u and v is kept.
   EdgeState& state_of(Vertex u, Vertex v);
   // The position of lattice point `v` in the anchor's block, or -1 when outside it.
   int block_index(const Anchor& anchor, Vertex v) const;
