@@ -20,8 +20,9 @@ const ParameterTable<PotentialFieldParameters>& potential_field_parameter_table(
       Table::number(
           "influence_distance", 0, 400, [](auto& s) -> auto& { return s.influence_distance; },
           "Khatib's rho0 in map units, how far from a moving obstacle's inflated box its repulsion reaches (0 turns "
-          "it off): 30, three robot widths, so that a robot and an obstacle closing at their top speeds (11.5 units a "
-          "tick on the thesis's maps) feel each other between two and three ticks before contact"),
+          "it off): 30, three robot widths, felt two to three ticks before a contact at the top closing speed on the "
+          "thesis's maps (11.6 units a tick); over 10 runs of the dynamic maps 1 and 2 it raised the runs without "
+          "contact from 60 and 0 % (at 0) to 100 and 60 %, while 60 doubled the time to goal and gained nothing"),
       Table::number(
           "repulsion", 0, 100, [](auto& s) -> auto& { return s.repulsion; },
           "strength of the repulsion: at half the influence distance an obstacle weighs as much as this many "
