@@ -5,10 +5,11 @@
 // the path shortened by the thesis's post-processing (algorithm 3.6).
 //
 // Moving obstacles add Khatib's repulsive potential ("Real-time obstacle avoidance for
-// manipulators and mobile robots", IJRR 1986): U = strength * rho0 * (rho0 / rho - 1)^2
-// within the influence distance rho0 of an obstacle's inflated box, rho the distance to
-// it, infinite on it (Khatib's 1/2 eta (1/rho - 1/rho0)^2 with eta = 2 strength rho0^3, so
-// both parameters are in map units). Chosen over replanning the wavefront each tick:
+// manipulators and mobile robots", IJRR 1986): U = k * rho0 * (rho0 / rho - 1)^2 within
+// the influence distance rho0 of an obstacle's inflated box, rho the distance to it,
+// infinite on it, k the parameter `repulsion` (Khatib's 1/2 eta (1/rho - 1/rho0)^2 with
+// eta = 2 k rho0^3, so that U is in map units like the wave's potential), summed over the
+// obstacles. Chosen over replanning the wavefront each tick:
 // the moving obstacles change every tick, and a wave redone over the whole map each tick
 // would be dstar-lite's answer recomputed from scratch, while the static wave is redone
 // only when a hidden obstacle appears (cheaply: the lattice keeps its certified edges).
