@@ -3,12 +3,12 @@
 # catalogue over them all.
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 replan_layer(replan_planners_core ${here}/core replan_geometry)
-foreach(family rrt drrt mprrt ret epn)
+foreach(family rrt drrt mprrt ret epn rrtx rtrrtstar)
   replan_layer(replan_planners_${family} ${here}/${family} replan_planners_core)
 endforeach()
 replan_layer(replan_planners_multistage ${here}/multistage replan_planners_epn)
 replan_layer(replan_planners ${here}/catalogue replan_planners_rrt replan_planners_drrt replan_planners_mprrt
-             replan_planners_ret replan_planners_multistage)
+             replan_planners_ret replan_planners_multistage replan_planners_rrtx replan_planners_rtrrtstar)
 if(OMPL_FOUND)
   add_subdirectory(ompl)
   target_link_libraries(replan_planners PRIVATE replan_ompl)

@@ -14,6 +14,8 @@
 #include "planners/rrt/retraction_rrt.h"
 #include "planners/rrt/rrt.h"
 #include "planners/rrt/rrt_connect.h"
+#include "planners/rrtx/rrtx.h"
+#include "planners/rtrrtstar/rt_rrt_star.h"
 #ifdef REPLAN_WITH_OMPL
 #include "planners/ompl/ompl_planners.h"
 #endif
@@ -22,9 +24,10 @@ namespace replan::planners {
 
 const std::vector<PlannerDescription>& planner_catalogue() {
   static const std::vector<PlannerDescription> catalogue{
-      rrt_connect_description(), rrt_description(),        retraction_rrt_description(), errt_description(),
-      drrt_adv_description(),    drrt_noadv_description(), mprrt_adv_description(),      mprrt_noadv_description(),
-      ret_description(),         epn_description(),        rrt_epn_description(),        multistage_description(),
+      rrt_connect_description(), rrt_description(),         retraction_rrt_description(), errt_description(),
+      drrt_adv_description(),    drrt_noadv_description(),  mprrt_adv_description(),      mprrt_noadv_description(),
+      ret_description(),         epn_description(),         rrt_epn_description(),        multistage_description(),
+      rrtx_description(),        rt_rrt_star_description(),
   };
   return catalogue;
 }
