@@ -25,7 +25,8 @@ const ParameterTable<RrtxParameters>& rrtx_parameter_table() {
           "goal bias of the thesis's RRTs, so the goal-rooted graph reaches the robot as an RRT reaches its goal"),
       Table::integer(
           "max_nodes", 2, 1000000, [](auto& s) -> auto& { return s.max_nodes; },
-          "size at which the graph stops growing, which the paper does not have: 1500 nodes, about 1 per 300 square "
+          "size past which the graph grows only while the robot has no path, which the paper does not have: 1500 "
+          "nodes, about 1 per 300 square "
           "units of the thesis's maps, where the 30 moving obstacles' repairs still leave most of a 2000-unit tick to "
           "growth"),
   });
@@ -60,7 +61,10 @@ void Rrtx::plan(const PlanningContext& context, const Budget& budget) {
   pending_.add(context.changes, context.known.robot_half_size());
   repair(context, budget);
   connect_robot(context);
-  while (!budget.exhausted() && graph_->size() < parameters_.max_nodes) grow_once(context);
+  // Past max_nodes the graph grows only while the robot has no path.
+  while (!budget.exhausted() && (graph_->size() < parameters_.max_nodes || target_ == RrtxGraph::no_node)) {
+    grow_once(context);
+  }
   publish_path(context.robot);
 }
 

@@ -24,8 +24,9 @@
 //   mu the area of the whole free box, which exceeds the free space's measure.
 // - While the robot has no path, its position is sampled with probability robot_bias (the
 //   paper waits for uniform samples to reach it), and a sample at a node is dropped.
-// - The graph stops growing at max_nodes: every moving obstacle re-checks the edges near
-//   it every tick, and past that size the repairs would outgrow the tick's budget.
+// - The graph stops growing at max_nodes while the robot has a path: every moving obstacle
+//   re-checks the edges near it every tick, and past that size the repairs would outgrow
+//   the tick's budget.
 // - The repairs spend the budget like growth: a changed region's look-up and edge checks
 //   stop when the budget runs out and go on the next tick (core/pending_changes.h). The
 //   cascade asks the known world nothing, so it always runs to the end, past a wall-clock
