@@ -24,10 +24,10 @@ namespace replan::planners {
 
 const std::vector<PlannerDescription>& planner_catalogue() {
   static const std::vector<PlannerDescription> catalogue{
-      rrt_connect_description(), rrt_description(),         retraction_rrt_description(), errt_description(),
-      drrt_adv_description(),    drrt_noadv_description(),  mprrt_adv_description(),      mprrt_noadv_description(),
-      ret_description(),         epn_description(),         rrt_epn_description(),        multistage_description(),
-      rrtx_description(),        rt_rrt_star_description(),
+      rrt_connect_description(), rrt_description(),        retraction_rrt_description(), errt_description(),
+      drrt_adv_description(),    drrt_noadv_description(), mprrt_adv_description(),      mprrt_noadv_description(),
+      ret_description(),         epn_description(),        rrtx_description(),           rt_rrt_star_description(),
+      rrt_epn_description(),     multistage_description(),
   };
   return catalogue;
 }

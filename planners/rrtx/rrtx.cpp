@@ -26,9 +26,8 @@ const ParameterTable<RrtxParameters>& rrtx_parameter_table() {
       Table::integer(
           "max_nodes", 2, 1000000, [](auto& s) -> auto& { return s.max_nodes; },
           "size past which the graph grows only while the robot has no path, which the paper does not have: 1500 "
-          "nodes, about 1 per 300 square "
-          "units of the thesis's maps, where the 30 moving obstacles' repairs still leave most of a 2000-unit tick to "
-          "growth"),
+          "nodes, about 1 per 300 square units of the thesis's maps, with which every one of 10 runs reached the "
+          "goal on dynamic-map1, dynamic-map2, partially-known-map1 and unknown-map1"),
   });
   return table;
 }

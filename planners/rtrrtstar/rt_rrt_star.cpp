@@ -23,12 +23,12 @@ const ParameterTable<RtRrtStarParameters>& rt_rrt_star_parameter_table() {
       Table::integer(
           "max_neighbours", 1, 1000, [](auto& s) -> auto& { return s.max_neighbours; },
           "the paper's k_max: a sample with this many nodes within the near radius is added only if its closest node "
-          "is farther than min_separation; 10, which with min_separation bounds the tree near 10 nodes per disc of "
-          "radius 15, some 2000 nodes on the thesis's maps"),
+          "is farther than min_separation; 10, which with min_separation bounds the density near 10 nodes per disc of "
+          "radius 15, about 6600 nodes over map 1's free box at most"),
       Table::number(
           "min_separation", 0, 1000, [](auto& s) -> auto& { return s.min_separation; },
           "the paper's r_s, the least near radius and the distance beyond which a sample is added however dense the "
-          "tree: 15 units, a robot width and a half, fine enough for the thesis's doorways"),
+          "tree: 15 units, a robot width and a half"),
       Table::number(
           "goal_probability", 0, 1, [](auto& s) -> auto& { return s.goal_probability; },
           "the paper's alpha, the probability of a goal-directed sample: 0.1, the goal bias of the thesis's RRTs"),
