@@ -7,16 +7,17 @@
 // from the near node that reaches it cheapest, and queued for rewiring (RewireRandomNodes);
 // the rewiring from the root sweeps the whole tree outwards from the root, restarted when
 // the root changes (RewireFromRoot). Samples are drawn towards the goal with probability
-// alpha, else uniformly, or, once a path to the goal exists, in the ellipse of points no
-// farther from root plus goal than the path's cost with probability 1 - 1/beta. The agent
-// moves towards the root, and when it reaches it the next node of the path becomes the
-// root. Dynamic obstacles make the cost-to-reach of the nodes behind them infinite, so
-// the rewiring hangs those nodes elsewhere. With no path to the goal, the agent heads for
-// the node minimising cost-to-reach plus distance to the goal.
+// alpha; the others are uniform, but once a path to the goal exists a share 1 - 1/beta of
+// them falls in the ellipse of points whose distances to root and goal add up to less
+// than the path's cost. The agent moves towards the root, and when it reaches it the next
+// node of the path becomes the root. Dynamic obstacles make the cost-to-reach of the nodes
+// behind them infinite, so the rewiring hangs those nodes elsewhere. With no path to the
+// goal, the agent heads for the node minimising cost-to-reach plus distance to the goal.
 //
 // Departures from the paper:
 // - The budget is of work, polled before every counted question (C.C. and N.N.), so a tick
-//   never spends more than its budget; the paper's is a time slice.
+//   never spends more than a budget of whole units at the default weights of one; the
+//   paper's is a time slice.
 // - A goal-directed sample is the goal itself, steered; the paper samples on the line from
 //   the tree's node closest to the goal to the goal.
 // - Samples are steered to at most delta from their closest node (the paper adds them
