@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <queue>
 
 #include "geometry/collision/map_collision_checker.h"
@@ -74,8 +75,28 @@ struct Grown {
     const WorldChanges none;
     while (!rrtx->graph() || rrtx->graph()->size() < 600) plan(none);
   }
-  void plan(const WorldChanges& changes) {
-    rrtx->plan({*map.start, *map.goal, known, changes, 0}, Budget::of_work(2000, known, lookups));
+  void plan(const WorldChanges& changes, double work = 2000) {
+    rrtx->plan({*map.start, *map.goal, known, changes, 0}, Budget::of_work(work, known, lookups));
+  }
+  // A static square of half-side `half` around `centre` appears in the map and the known
+  // world; returns the change to tell the planner.
+  WorldChanges add_block(Point centre, double half) {
+    const Obstacle block{static_cast<ObstacleId>(map.obstacles.size()),
+                         Box{{centre.x - half, centre.y - half}, {centre.x + half, centre.y + half}}};
+    map.obstacles.push_back(block);
+    known.add_static(block);
+    WorldChanges appeared;
+    appeared.appeared.push_back(block);
+    return appeared;
+  }
+  // The edges whose mark differs from the rational oracle's answer on the map.
+  int wrongly_marked() const {
+    const replan::testing::ExactWorld oracle(map, true);
+    int wrong = 0;
+    for (const RrtxGraph::Edge& edge : graph().edges()) {
+      wrong += edge.blocked == oracle.is_free({graph().point(edge.a), graph().point(edge.b)});
+    }
+    return wrong;
   }
   const RrtxGraph& graph() const { return *rrtx->graph(); }
 };
@@ -91,30 +112,36 @@ TEST_CASE("RRTX's costs after an obstacle appears equal Dijkstra's from scratch 
     // A 40 x 40 block on the robot's path, a third of the way along it.
     const Path& path = grown.rrtx->path();
     REQUIRE(path.size() > 3);
-    const Point centre = path.waypoints()[path.size() / 3];
-    const Obstacle block{static_cast<ObstacleId>(grown.map.obstacles.size()),
-                         Box{{centre.x - 20, centre.y - 20}, {centre.x + 20, centre.y + 20}}};
-    grown.map.obstacles.push_back(block);
-    grown.known.add_static(block);
-    WorldChanges appeared;
-    appeared.appeared.push_back(block);
-    grown.plan(appeared);
+    grown.plan(grown.add_block(path.waypoints()[path.size() / 3], 20));
     const RrtxGraph& graph = grown.graph();
     REQUIRE(graph.settled());
     // The graph the cascade ran on is the true one: each edge blocked exactly when the
     // rational oracle finds it so.
-    const replan::testing::ExactWorld oracle(grown.map, true);
-    int wrongly_marked = 0;
-    for (const RrtxGraph::Edge& edge : graph.edges()) {
-      if (edge.blocked == oracle.is_free({graph.point(edge.a), graph.point(edge.b)})) ++wrongly_marked;
-    }
-    CHECK(wrongly_marked == 0);
+    CHECK(grown.wrongly_marked() == 0);
     // The obstacle cut the tree: some costs rose.
     int risen = 0;
     const std::vector<double> after = dijkstra_costs(graph);
     for (std::size_t node = 0; node < before.size(); ++node) risen += after[node] > before[node];
     CHECK(risen > 0);
     CHECK(differing_costs(graph) == 0);
+  }
+}
+
+TEST_CASE("RRTX's repair spread over ticks by a small budget ends where an unbounded one does", "[rrtx]") {
+  for (int seed = 0; seed < 3; ++seed) {
+    INFO("seed " << seed);
+    Grown grown(seed);
+    const WorldChanges appeared = grown.add_block(grown.rrtx->path().waypoints()[grown.rrtx->path().size() / 2], 30);
+    const std::uint64_t work_before = grown.known.collision_checks() + grown.lookups.lookups;
+    grown.plan(appeared, 5);
+    // The tick's last step and the robot's leg may go past five units, not the repair.
+    CHECK(grown.known.collision_checks() + grown.lookups.lookups - work_before <= 5 + 20);
+    // Five units cannot check every edge the block meets: some are left for later ticks.
+    CHECK(grown.wrongly_marked() > 0);
+    for (int tick = 0; tick < 400; ++tick) grown.plan({}, 5);
+    CHECK(grown.wrongly_marked() == 0);
+    REQUIRE(grown.graph().settled());
+    CHECK(differing_costs(grown.graph()) == 0);
   }
 }
 
