@@ -16,6 +16,8 @@
 #include "planners/rrt/retraction_rrt.h"
 #include "planners/rrt/rrt.h"
 #include "planners/rrt/rrt_connect.h"
+#include "planners/rrtx/rrtx.h"
+#include "planners/rtrrtstar/rt_rrt_star.h"
 #ifdef REPLAN_WITH_OMPL
 #include "planners/ompl/ompl_planners.h"
 #endif
@@ -34,10 +36,12 @@ const std::vector<PlannerDescription>& planner_catalogue() {
       mprrt_noadv_description(),
       ret_description(),
       epn_description(),
-      rrt_epn_description(),
-      multistage_description(),
+      rrtx_description(),
+      rt_rrt_star_description(),
       dstar_lite_description(),
       potential_field_description(),
+      rrt_epn_description(),
+      multistage_description(),
   };
   return catalogue;
 }
