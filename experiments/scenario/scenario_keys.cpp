@@ -190,7 +190,8 @@ std::vector<ScenarioKey> make_scenario_keys() {
                                        Environment::unknown};
   constexpr std::array clocks = {ClockMode::work, ClockMode::wall_clock};
   constexpr std::array indices = {geometry::NearestNeighborsKind::brute_force, geometry::NearestNeighborsKind::kd_tree,
-                                  geometry::NearestNeighborsKind::logarithmic};
+                                  geometry::NearestNeighborsKind::logarithmic,
+                                  geometry::NearestNeighborsKind::bucket_grid};
   return {
       name_key(),
       file_key(
@@ -245,7 +246,8 @@ std::vector<ScenarioKey> make_scenario_keys() {
           "nearest_neighbors", indices, [](auto& s) -> auto& { return s.nearest_neighbors; },
           "The planners' nearest-neighbour index: brute-force (a scan), kd-tree (rebuilt after insertions) or "
           "logarithmic (Atramentov and LaValle's vector of static kd-trees, made for trees that grow a node at a "
-          "time). All three give the same answers; only the cost differs."),
+          "time) or bucket-grid (a uniform grid of buckets over the points, for 2D trees of up to a few thousand "
+          "nodes). All four give the same answers; only the cost differs."),
       integer_key(
           "moving.count", 0, [](auto& s) -> auto& { return s.moving.count; },
           "Moving obstacles, in a dynamic environment only: the thesis's dynamic setting has 30 (section 4.1.1); at "

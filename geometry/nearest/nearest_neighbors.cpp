@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "geometry/nearest/brute_force_nearest.h"
+#include "geometry/nearest/bucket_grid_nearest.h"
 #include "geometry/nearest/kd_tree_nearest.h"
 #include "geometry/nearest/logarithmic_nearest.h"
 
@@ -25,13 +26,15 @@ std::string_view to_string(NearestNeighborsKind kind) {
       return "kd-tree";
     case NearestNeighborsKind::logarithmic:
       return "logarithmic";
+    case NearestNeighborsKind::bucket_grid:
+      return "bucket-grid";
   }
   return "unknown";
 }
 
 std::optional<NearestNeighborsKind> parse_nearest_neighbors_kind(std::string_view name) {
-  for (const auto kind :
-       {NearestNeighborsKind::brute_force, NearestNeighborsKind::kd_tree, NearestNeighborsKind::logarithmic}) {
+  for (const auto kind : {NearestNeighborsKind::brute_force, NearestNeighborsKind::kd_tree,
+                          NearestNeighborsKind::logarithmic, NearestNeighborsKind::bucket_grid}) {
     if (name == to_string(kind)) return kind;
   }
   return std::nullopt;
@@ -45,6 +48,8 @@ std::unique_ptr<NearestNeighbors> make_nearest_neighbors(NearestNeighborsKind ki
       return std::make_unique<KdTreeNearest>(counter);
     case NearestNeighborsKind::logarithmic:
       return std::make_unique<LogarithmicNearest>(counter);
+    case NearestNeighborsKind::bucket_grid:
+      return std::make_unique<BucketGridNearest>(counter);
   }
   throw std::invalid_argument("make_nearest_neighbors: unknown kind");
 }

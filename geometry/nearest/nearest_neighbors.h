@@ -70,9 +70,10 @@ enum class NearestNeighborsKind {
   brute_force,  // scans every point: the baseline
   kd_tree,      // CGAL's Kd_tree, rebuilt on the first query after an insertion
   logarithmic,  // Atramentov & LaValle's vector of static kd-trees
+  bucket_grid,  // a uniform grid of buckets over the points' box, relaid as they grow
 };
 
-// "brute-force", "kd-tree", "logarithmic".
+// "brute-force", "kd-tree", "logarithmic", "bucket-grid".
 std::string_view to_string(NearestNeighborsKind kind);
 // The inverse of to_string(); nullopt for any other name.
 std::optional<NearestNeighborsKind> parse_nearest_neighbors_kind(std::string_view name);

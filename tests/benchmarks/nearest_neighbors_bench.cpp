@@ -76,9 +76,9 @@ void bm_rrt_step(benchmark::State& state, NearestNeighborsKind kind, std::int64_
 }
 
 [[maybe_unused]] const bool registered = [] {
-  for (const auto kind :
-       {NearestNeighborsKind::brute_force, NearestNeighborsKind::kd_tree, NearestNeighborsKind::logarithmic}) {
-    for (const std::int64_t size : {1'000, 10'000, 100'000}) {
+  for (const auto kind : {NearestNeighborsKind::brute_force, NearestNeighborsKind::kd_tree,
+                          NearestNeighborsKind::logarithmic, NearestNeighborsKind::bucket_grid}) {
+    for (const std::int64_t size : {250, 1'000, 10'000, 100'000}) {
       const bool rebuilds = kind == NearestNeighborsKind::kd_tree;
       const std::int64_t timed_steps = rebuilds ? std::max<std::int64_t>(100, 1'000'000 / size) : 2'000;
       const std::int64_t steps = std::min(size / 10, timed_steps);

@@ -16,6 +16,7 @@
 #include <catch2/catch.hpp>
 
 #include "geometry/nearest/brute_force_nearest.h"
+#include "geometry/nearest/bucket_grid_nearest.h"
 #include "geometry/nearest/kd_tree_nearest.h"
 #include "geometry/nearest/logarithmic_nearest.h"
 #include "geometry/nearest/nearest_neighbors.h"
@@ -25,7 +26,7 @@ using namespace replan::geometry;
 namespace {
 
 constexpr NearestNeighborsKind all_kinds[] = {NearestNeighborsKind::brute_force, NearestNeighborsKind::kd_tree,
-                                              NearestNeighborsKind::logarithmic};
+                                              NearestNeighborsKind::logarithmic, NearestNeighborsKind::bucket_grid};
 
 double squared_distance(Point a, Point b) {
   const double dx = a.x - b.x;
@@ -206,6 +207,7 @@ TEST_CASE("nearest-neighbour kinds have names and a factory", "[nearest]") {
   CHECK(to_string(NearestNeighborsKind::brute_force) == "brute-force");
   CHECK(to_string(NearestNeighborsKind::kd_tree) == "kd-tree");
   CHECK(to_string(NearestNeighborsKind::logarithmic) == "logarithmic");
+  CHECK(to_string(NearestNeighborsKind::bucket_grid) == "bucket-grid");
   CHECK_FALSE(parse_nearest_neighbors_kind("kdtree"));
   CHECK_FALSE(parse_nearest_neighbors_kind(""));
 
@@ -213,6 +215,7 @@ TEST_CASE("nearest-neighbour kinds have names and a factory", "[nearest]") {
   CHECK(dynamic_cast<BruteForceNearest*>(make_nearest_neighbors(NearestNeighborsKind::brute_force, counter).get()));
   CHECK(dynamic_cast<KdTreeNearest*>(make_nearest_neighbors(NearestNeighborsKind::kd_tree, counter).get()));
   CHECK(dynamic_cast<LogarithmicNearest*>(make_nearest_neighbors(NearestNeighborsKind::logarithmic, counter).get()));
+  CHECK(dynamic_cast<BucketGridNearest*>(make_nearest_neighbors(NearestNeighborsKind::bucket_grid, counter).get()));
 }
 
 TEST_CASE("an empty index finds nothing", "[nearest]") {
@@ -382,6 +385,8 @@ TEST_CASE("every index matches the reference through random sequences", "[neares
     run_random_sequence(NearestNeighborsKind::brute_force, layout, 202, 40000, 2000);
     run_random_sequence(NearestNeighborsKind::logarithmic, layout, 303, 80000, 3000);
     run_random_sequence(NearestNeighborsKind::logarithmic, layout, 304, 30000, 150);
+    run_random_sequence(NearestNeighborsKind::bucket_grid, layout, 405, 80000, 3000);
+    run_random_sequence(NearestNeighborsKind::bucket_grid, layout, 406, 30000, 150);
   }
 }
 
@@ -407,4 +412,37 @@ TEST_CASE("the logarithmic method stays exact through many levels and rebuilds",
   for (int query = 0; query < 200; ++query) {
     require_same_queries(index, reference, counter, source.query(), 40);
   }
+}
+
+// The grid's cell bounds are rounded sums: near 1e15, where doubles are 0.125 apart, a
+// bound can sit a tenth of a cell from where the arithmetic puts it, and points on the
+// eighths fall on and beside the bounds. Every answer must still be a scan's.
+TEST_CASE("the bucket grid stays exact on its cell bounds, far out and through re-layouts", "[nearest]") {
+  LookupCounter counter;
+  BucketGridNearest index(counter);
+  Reference reference;
+  std::mt19937_64 random(9);
+  std::uniform_int_distribution<int> eighths(0, 160);
+  std::uniform_int_distribution<int> step(-3, 3);
+  std::size_t id = 0;
+  const auto add = [&](Point point) {
+    index.insert(id, point);
+    reference.insert(id, point);
+    ++id;
+  };
+  // A 20 x 20 patch laid out in cells of about 0.6 (5 doubles wide), growing outwards.
+  for (int i = 0; i < 2000; ++i) {
+    const double reach = 0.2 + i / 2000.0;
+    add({1e15 + 0.125 * std::floor(eighths(random) * reach), 0.125 * std::floor(eighths(random) * reach)});
+  }
+  // Far points land in the open outer cells.
+  add({-1e300, 1e300});
+  add({1e15, -1e300});
+  for (int query = 0; query < 5000; ++query) {
+    const Point some = reference.point(static_cast<std::size_t>(query * 7919) % id);
+    const Point near{some.x + step(random) * 0.125, some.y + step(random) * 0.0625};
+    require_same_queries(index, reference, counter, near, std::abs(step(random)) * 0.25);
+  }
+  require_same_queries(index, reference, counter, {0, 0}, 1e16);
+  require_same_queries(index, reference, counter, {1e300, -1e300}, std::numeric_limits<double>::infinity());
 }
