@@ -6,8 +6,11 @@
 // target_load points per cell; the outermost cells reach to infinity, so every point has a
 // cell however far it lies. The layout is redone (O(n)) when the points have doubled since
 // the last one, or when half as many as were then laid out have since landed outside its
-// box, so each point pays O(1) amortised re-layouts and the cells stay about as full as
-// planned while a tree grows outwards.
+// box, or when fewer than a quarter remain; each point pays O(1) amortised re-layouts and
+// the cells stay about as full as planned while a tree grows outwards. It is fast when the
+// points fill their box and queries land near them, and slow when a few points are strung
+// across a mostly empty box and queries fall far from them, as in `replan bench`'s race
+// (data/reference/ompl-race.md).
 //
 // Cell boundaries are stored as doubles and a point's cell is decided by comparison with
 // them, so every point of a cell lies between its stored boundaries exactly. A query
@@ -27,8 +30,8 @@ namespace replan::geometry {
 
 class BucketGridNearest final : public NearestNeighbors {
  public:
-  // Chosen by benchmark (tests/benchmarks/nearest_neighbors_bench.cpp): fuller cells scan
-  // more points, emptier ones visit more cells.
+  // Fuller cells scan more points, emptier ones visit more cells; 2 and 6 measured alike in
+  // `replan bench`, and 2 suits a tree that fills its box.
   static constexpr double target_load = 2;
   // Below this many points one cell is as fast as any grid.
   static constexpr std::size_t first_layout_size = 32;
