@@ -2,6 +2,8 @@
 // RRT-Connect against OMPL's with (a) our certified motion validator, which compares the
 // planners alone, and (b) OMPL's defaults, what a user would run. Each iteration plans
 // with the next of 50 seeds; counters give the C.C. and N.N. per solution.
+// `*_bucket_grid` runs ours on the bucket grid instead of the logarithmic method: the same
+// answers and counts, another cost.
 // Run: replan_bench --benchmark_filter=Race  (`replan bench` adds exact re-checks).
 #include <benchmark/benchmark.h>
 
@@ -39,7 +41,8 @@ const Problem& problem(const std::string& name) {
   return name == "office" ? office : name == "800" ? blobs : grid;
 }
 
-void Race(benchmark::State& state, const std::string& map, const std::string& planner_name, double validation) {
+void Race(benchmark::State& state, const std::string& map, const std::string& planner_name, double validation,
+          geometry::NearestNeighborsKind kind = geometry::NearestNeighborsKind::logarithmic) {
   const Problem& race = problem(map);
   const planners::PlannerDescription& planner = *planners::find_planner(planner_name);
   const planners::WorldChanges none;
@@ -51,7 +54,8 @@ void Race(benchmark::State& state, const std::string& map, const std::string& pl
     geometry::LookupCounter lookups;
     planners::ParameterValues overrides;
     if (planners::find_parameter(planner, "motion_validation")) overrides["motion_validation"] = validation;
-    const auto planning = planners::make_planner(planner, Random::stream({0xbe7c4, seed++ % 50}), lookups, overrides);
+    const auto planning =
+        planners::make_planner(planner, Random::stream({0xbe7c4, seed++ % 50}), lookups, overrides, kind);
     const planners::PlanningContext context{race.start, race.goal, known, none, 0};
     for (int attempt = 0; attempt < 100 && planning->path().size() < 2; ++attempt) {
       planning->plan(context, planners::Budget::of_work(1e6, known, lookups));
@@ -68,11 +72,19 @@ void Race(benchmark::State& state, const std::string& map, const std::string& pl
 }  // namespace
 
 BENCHMARK_CAPTURE(Race, office_ours, "office", "rrt-connect", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Race, office_ours_bucket_grid, "office", "rrt-connect", 0,
+                  geometry::NearestNeighborsKind::bucket_grid)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Race, office_ompl_certified, "office", "ompl:RRTConnect", 0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Race, office_ompl_default, "office", "ompl:RRTConnect", 1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Race, map2_ours, "800", "rrt-connect", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Race, map2_ours_bucket_grid, "800", "rrt-connect", 0, geometry::NearestNeighborsKind::bucket_grid)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Race, map2_ompl_certified, "800", "ompl:RRTConnect", 0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Race, map2_ompl_default, "800", "ompl:RRTConnect", 1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Race, random64_ours, "random64", "rrt-connect", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Race, random64_ours_bucket_grid, "random64", "rrt-connect", 0,
+                  geometry::NearestNeighborsKind::bucket_grid)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Race, random64_ompl_certified, "random64", "ompl:RRTConnect", 0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Race, random64_ompl_default, "random64", "ompl:RRTConnect", 1)->Unit(benchmark::kMillisecond);
