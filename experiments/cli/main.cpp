@@ -213,7 +213,12 @@ void add_reproduce(CLI::App& app, replan::experiments::ReproduceOptions& options
   CLI::App* reproduce = app.add_subcommand(
       "reproduce", "Regenerate the thesis's results chapter: experiments, report, figures and paper");
   reproduce->add_flag("--quick", options.quick, "10 runs per planner and setting instead of the thesis's 100");
-  reproduce->add_option("--out", options.out, "Output folder (default: results/quick or results/full)");
+  reproduce->add_flag("--modern", options.modern,
+                      "Today's planners beside the thesis's six (data/experiments/modern.toml), with each dynamic "
+                      "setting's survivability");
+  reproduce->add_option("--out", options.out,
+                        "Output folder (default: results/quick or results/full; with --modern, results/modern-quick "
+                        "or results/modern)");
   reproduce->add_option("--jobs", options.jobs, "Runs at a time (default: one per hardware thread)")
       ->check(whole_range(1, max_count));
   reproduce->add_option("--experiments", options.experiments, "Run these experiment files instead of the thesis's")

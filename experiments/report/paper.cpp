@@ -68,6 +68,7 @@ struct FolderFacts {
   std::vector<std::string> planners;
   std::optional<Manifest> manifest;
   bool thesis = false;
+  bool modern = false;     // planners beside the thesis's six ran too
   std::string experiment;  // the experiment files' names without extension, or the folder's
 };
 
@@ -84,6 +85,10 @@ FolderFacts read_facts(const fs::path& folder) {
     }
   }
   facts.thesis = std::ranges::any_of(facts.scenarios, is_thesis_scenario);
+  static const std::set<std::string> thesis_planners{"multistage", "rrt-epn",     "drrt-noadv",
+                                                     "drrt-adv",   "mprrt-noadv", "mprrt-adv"};
+  facts.modern = std::ranges::any_of(facts.planners,
+                                     [](const std::string& planner) { return !thesis_planners.contains(planner); });
   facts.manifest = read_manifest(folder);
   // "out/tiny/" names its folder too.
   const fs::path absolute = fs::absolute(folder).lexically_normal();
@@ -118,6 +123,7 @@ void write_facts(const FolderFacts& facts, const fs::path& file) {
       << "\\newcommand\\resultsscenarios{" << facts.scenarios.size() << "}\n"
       << "\\newcommand\\resultsplanners{" << facts.planners.size() << "}\n";
   if (!facts.thesis) out << "\\thesisfalse\n";
+  if (facts.modern) out << "\\moderntrue\n";
   if (!out.flush()) throw std::runtime_error(file.string() + ": cannot be written");
 }
 
@@ -191,7 +197,9 @@ void write_experiment_results(const FolderFacts& facts, const fs::path& folder, 
   if (fs::is_directory(folder / "figures")) {
     for (const fs::directory_entry& entry : fs::directory_iterator(folder / "figures")) {
       const std::string name = entry.path().filename().string();
-      if (entry.path().extension() == ".pdf" && !name.starts_with("times-")) sweeps.push_back(entry.path());
+      if (entry.path().extension() == ".pdf" && !name.starts_with("times-") && name != "survivability") {
+        sweeps.push_back(entry.path());
+      }
     }
   }
   std::ranges::sort(sweeps);

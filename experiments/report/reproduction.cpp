@@ -1,12 +1,15 @@
 #include "experiments/report/reproduction.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "experiments/report/external_program.h"
 #include "experiments/report/figures.h"
 #include "experiments/report/paper.h"
 #include "experiments/report/report.h"
+#include "experiments/report/survivability_report.h"
 #include "experiments/runner/experiment.h"
+#include "experiments/runner/experiment_file.h"
 
 namespace replan::experiments {
 namespace {
@@ -18,11 +21,23 @@ std::string elapsed_since(std::chrono::steady_clock::time_point start) {
   return std::to_string(static_cast<long long>(seconds + 0.5)) + " s";
 }
 
+// The scenario files the experiments name, each once.
+std::vector<fs::path> scenario_files(const std::vector<fs::path>& experiments) {
+  std::vector<fs::path> files;
+  for (const fs::path& experiment : experiments) {
+    for (const Scenario& scenario : read_experiment_file(experiment).scenarios) {
+      if (std::ranges::find(files, scenario.source) == files.end()) files.push_back(scenario.source);
+    }
+  }
+  return files;
+}
+
 }  // namespace
 
 std::vector<fs::path> reproduction_files(const ReproduceOptions& options) {
   if (!options.experiments.empty()) return options.experiments;
   const fs::path& folder = options.experiment_folder;
+  if (options.modern) return {folder / (options.quick ? "quick-modern.toml" : "modern.toml")};
   if (options.quick) return {folder / "quick.toml", folder / "quick-sweep.toml"};
   return {folder / "thesis-dynamic.toml", folder / "thesis-partial.toml", folder / "thesis-unknown.toml",
           folder / "thesis-sweep.toml"};
@@ -30,6 +45,7 @@ std::vector<fs::path> reproduction_files(const ReproduceOptions& options) {
 
 fs::path reproduction_folder(const ReproduceOptions& options) {
   if (options.out) return *options.out;
+  if (options.modern) return fs::path("results") / (options.quick ? "modern-quick" : "modern");
   return fs::path("results") / (options.quick ? "quick" : "full");
 }
 
@@ -57,6 +73,13 @@ void reproduce(const ReproduceOptions& options, std::ostream& out, std::ostream&
   figures.plots = options.plots;
   figures.thesis_reference = options.thesis_reference;
   const FigureList drawn = write_figures(figures);
+  if (options.modern) {
+    SurvivabilityOptions survivability;
+    survivability.scenario_files = scenario_files(experiment.files);
+    survivability.out = folder;
+    survivability.plots = options.plots;
+    write_survivability(survivability, log);
+  }
 
   const fs::path pdf = build_paper({folder, options.paper});
 
@@ -68,6 +91,7 @@ void reproduce(const ReproduceOptions& options, std::ostream& out, std::ostream&
       << (folder / "rankings.tex").string() << '\n'
       << "figures     " << (folder / "figures").string() << "/: " << drawn.sweeps.size() << " sweep figures, "
       << drawn.box_plots.size() << " box plots (.svg and .pdf)\n"
+      << (options.modern ? "survivability " + (folder / "survivability.md").string() + "\n" : std::string())
       << "paper       " << pdf.string() << '\n'
       << "wall time   " << elapsed_since(start) << '\n';
 }

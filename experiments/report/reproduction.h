@@ -5,6 +5,9 @@
 //          10 runs per planner (default folder results/quick)
 //   full   data/experiments/thesis-*.toml: 100 runs per planner, as the thesis
 //          (default folder results/full)
+// and with `modern` today's planners beside the thesis's (quick-modern.toml or modern.toml,
+// folder results/modern-quick or results/modern), with the survivability of every scenario
+// that has moving obstacles (survivability_report.h).
 #pragma once
 
 #include <cstddef>
@@ -20,6 +23,7 @@ namespace replan::experiments {
 
 struct ReproduceOptions {
   bool quick = false;
+  bool modern = false;
   std::optional<std::filesystem::path> out;  // default: results/quick or results/full
   std::size_t jobs = 0;                      // 0: one per hardware thread
   // Other experiment files instead of the thesis's (a researcher's own, or a test's).
