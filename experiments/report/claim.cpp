@@ -6,12 +6,13 @@
 namespace replan::experiments {
 namespace {
 
-constexpr std::array<std::pair<ClaimMetric, std::string_view>, 5> metric_names{{
+constexpr std::array<std::pair<ClaimMetric, std::string_view>, 6> metric_names{{
     {ClaimMetric::time, "time"},
     {ClaimMetric::time_std, "time_std"},
     {ClaimMetric::collision_checks, "collision_checks"},
     {ClaimMetric::lookups, "lookups"},
     {ClaimMetric::success_rate, "success_rate"},
+    {ClaimMetric::success_without_contact_rate, "success_without_contact_rate"},
 }};
 
 constexpr std::array<std::pair<ClaimKind, std::string_view>, 4> kind_names{{

@@ -15,7 +15,7 @@ namespace replan::experiments {
 // What a claim compares: each is a mean (or a deviation) over runs of one planner in one
 // setting. time and time_std are over the runs that reached the goal, the others over
 // every run that finished, as in the thesis's tables.
-enum class ClaimMetric { time, time_std, collision_checks, lookups, success_rate };
+enum class ClaimMetric { time, time_std, collision_checks, lookups, success_rate, success_without_contact_rate };
 
 // What it says of the ratio of that statistic, a over b (or, for drop, a in a setting
 // over a in the baseline setting):
@@ -47,7 +47,7 @@ struct Claim {
 };
 
 // The names claims files use: "time", "time_std", "collision_checks", "lookups",
-// "success_rate"; "less", "greater", "ratio", "drop". nullopt for another name.
+// "success_rate", "success_without_contact_rate"; "less", "greater", "ratio", "drop". nullopt for another name.
 std::string metric_name(ClaimMetric metric);
 std::string kind_name(ClaimKind kind);
 std::optional<ClaimMetric> metric_named(std::string_view name);

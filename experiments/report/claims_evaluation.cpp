@@ -33,6 +33,8 @@ std::optional<double> value_of(ClaimMetric metric, const RunRecord& run) {
       return static_cast<double>(run.lookups);
     case ClaimMetric::success_rate:
       return run.success ? 100.0 : 0.0;  // so that the mean is the S.R. in percent
+    case ClaimMetric::success_without_contact_rate:
+      return run.success_without_contact ? 100.0 : 0.0;
   }
   return std::nullopt;
 }

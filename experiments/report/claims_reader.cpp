@@ -74,8 +74,9 @@ class ClaimsReader {
     const std::string metric = text(table, "metric");
     const std::optional<ClaimMetric> found_metric = metric_named(metric);
     if (!found_metric) {
-      fail(line_of(*table.get("metric")),
-           "metric '" + metric + "' is none of time, time_std, collision_checks, lookups, success_rate");
+      fail(line_of(*table.get("metric")), "metric '" + metric +
+                                              "' is none of time, time_std, collision_checks, lookups, success_rate, " +
+                                              "success_without_contact_rate");
     }
     claim.metric = *found_metric;
     const std::string kind = text(table, "kind");

@@ -32,6 +32,8 @@ std::string metric_label(ClaimMetric metric) {
       return "mean N.N.";
     case ClaimMetric::success_rate:
       return "S.R.";
+    case ClaimMetric::success_without_contact_rate:
+      return "S.R. w/o contact";
   }
   return {};
 }
@@ -99,7 +101,8 @@ const std::vector<ColumnEntry>& claims_file_dictionary() {
       {"claim", "", "the claim's id in claims.toml"},
       {"section", "", "the thesis's section it is in"},
       {"verdict", "", "the claim's: HOLDS, PARTLY, FAILS or NO DATA (the same on each of its rows)"},
-      {"metric", "", "what is compared: time, time_std, collision_checks, lookups or success_rate"},
+      {"metric", "",
+       "what is compared: time, time_std, collision_checks, lookups, success_rate or success_without_contact_rate"},
       {"kind", "", "less, greater, ratio or drop"},
       {"form", "", "what the claim says of the ratio, in words"},
       {"setting", "", "the scenario, or the pooled ones joined by ' + '"},
@@ -158,12 +161,30 @@ void write_claims_csv(const std::vector<ClaimResult>& results, const std::filesy
   if (!out.flush()) throw std::runtime_error(file.string() + ": cannot be written");
 }
 
-void write_claims_markdown(const std::vector<ClaimResult>& results, std::ostream& out) {
+const ClaimsSection& thesis_claims_section() {
+  static const ClaimsSection section{
+      "The thesis's claims in our runs",
+      "Each qualitative claim of the thesis's chapters 4 and 5 (data/reference/claims.toml)",
+      "The thesis's claims and their verdicts in our runs.", "table:claims"};
+  return section;
+}
+
+const ClaimsSection& today_claims_section() {
+  static const ClaimsSection section{
+      "The thesis's conclusion against today's planners",
+      "The thesis's conclusion, that the multi-stage planner outperforms the others, set against today's planners "
+      "(data/reference/today-claims.toml), each comparison",
+      "The thesis's conclusion set against today's planners, and its verdicts in our runs.", "table:today-claims"};
+  return section;
+}
+
+void write_claims_markdown(const std::vector<ClaimResult>& results, const ClaimsSection& section, std::ostream& out) {
   std::array<std::size_t, 4> counts{};  // by ClaimResult::Verdict
   for (const ClaimResult& result : results) ++counts[static_cast<std::size_t>(result.verdict)];
   const BootstrapSettings bootstrap;
-  out << "\n## The thesis's claims in our runs\n\n"
-      << "Each qualitative claim of the thesis's chapters 4 and 5 (data/reference/claims.toml) is decided by the "
+  out << "\n## " << section.title << "\n\n"
+      << section.subject
+      << " is decided by the "
          "ratio of a statistic of planner a over that of planner b, per setting: its "
       << percent_text(100 * bootstrap.confidence) << " % percentile-bootstrap interval (" << bootstrap.resamples
       << " resamples, fixed seed; resampling the runs both planners finished with the same run index, as they "
@@ -202,14 +223,16 @@ void write_claims_markdown(const std::vector<ClaimResult>& results, std::ostream
   }
 }
 
-void write_claims_latex(const std::vector<ClaimResult>& results, const std::filesystem::path& file) {
+void write_claims_latex(const std::vector<ClaimResult>& results, const ClaimsSection& section,
+                        const std::filesystem::path& file) {
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   out << "% Written by replan report from runs.csv and claims.toml; needs \\usepackage{booktabs,longtable}.\n"
       << "{\\footnotesize\\setlength\\tabcolsep{3.5pt}\n"
       << "\\begin{longtable}{@{}lp{0.5\\linewidth}lp{0.27\\linewidth}@{}}\n"
-      << "\\caption{The thesis's claims and their verdicts in our runs. Each is the ratio of a statistic of the "
-         "planners a over that of b, decided by its 95\\,\\% bootstrap interval (runs paired by index); PARTLY "
-         "gives where it holds.}\\label{table:claims}\\\\\n"
+      << "\\caption{" << section.caption
+      << " Each is the ratio of a statistic of the planners a over that of b, decided by its 95\\,\\% bootstrap "
+         "interval (runs paired by index); PARTLY gives where it holds.}\\label{"
+      << section.label << "}\\\\\n"
       << "\\toprule\n\\S & The thesis's words, and the form checked & Verdict & Holds in \\\\\n\\midrule\n"
       << "\\endfirsthead\n\\toprule\n\\S & The thesis's words, and the form checked & Verdict & Holds in \\\\\n"
       << "\\midrule\n\\endhead\n";

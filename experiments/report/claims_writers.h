@@ -19,10 +19,25 @@ std::string claim_form_text(const Claim& claim);
 const std::vector<ColumnEntry>& claims_file_dictionary();
 inline constexpr const char* claims_file_description =
     "One row per comparison of a claim of the thesis (data/reference/claims.toml), written by `replan report`.";
+inline constexpr const char* today_claims_file_description =
+    "One row per comparison of the thesis's conclusion with today's planners (data/reference/today-claims.toml), "
+    "written by `replan report` when they ran.";
+
+// Which claims a section of the report decides: the thesis's own, or its conclusion set
+// against today's planners.
+struct ClaimsSection {
+  std::string title;    // the heading in summary.md
+  std::string subject;  // its first words: what is decided, and from which file
+  std::string caption;  // the LaTeX table's first sentence
+  std::string label;    // the LaTeX table's label
+};
+const ClaimsSection& thesis_claims_section();
+const ClaimsSection& today_claims_section();
 
 void write_claims_csv(const std::vector<ClaimResult>& results, const std::filesystem::path& file);
-void write_claims_markdown(const std::vector<ClaimResult>& results, std::ostream& out);
+void write_claims_markdown(const std::vector<ClaimResult>& results, const ClaimsSection& section, std::ostream& out);
 // A longtable (booktabs): section, words and form, verdict, the settings where it holds.
-void write_claims_latex(const std::vector<ClaimResult>& results, const std::filesystem::path& file);
+void write_claims_latex(const std::vector<ClaimResult>& results, const ClaimsSection& section,
+                        const std::filesystem::path& file);
 
 }  // namespace replan::experiments

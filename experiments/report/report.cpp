@@ -1,5 +1,6 @@
 #include "experiments/report/report.h"
 
+#include <algorithm>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
@@ -44,6 +45,21 @@ const std::vector<ColumnEntry>& summary_file_dictionary() {
   return columns;
 }
 
+// One claims file decided on the runs: STEM.csv, a section of summary.md and STEM.tex.
+// Returns false, writing nothing, for today's claims when none of them has data.
+bool write_claims(const std::filesystem::path& claims_file, const ClaimsSection& section, const std::string& stem,
+                  const std::vector<RunResult>& runs, const std::filesystem::path& folder, bool only_with_data) {
+  const std::vector<ClaimResult> claims = evaluate_claims(read_claims(claims_file), runs);
+  const auto without_data = [](const ClaimResult& claim) { return claim.verdict == ClaimResult::Verdict::no_data; };
+  if (only_with_data && std::ranges::all_of(claims, without_data)) return false;
+  write_claims_csv(claims, folder / (stem + ".csv"));
+  std::ofstream markdown(folder / "summary.md", std::ios::binary | std::ios::app);
+  write_claims_markdown(claims, section, markdown);
+  if (!markdown.flush()) throw std::runtime_error((folder / "summary.md").string() + ": cannot be written");
+  write_claims_latex(claims, section, folder / (stem + ".tex"));
+  return true;
+}
+
 }  // namespace
 
 void write_report(const ReportOptions& options) {
@@ -76,13 +92,12 @@ void write_report(const ReportOptions& options) {
   }
   write_rankings_latex(rankings, options.folder / "rankings.tex");
   write_standings_latex(standing, options.folder / "standings.tex");
-  if (with_claims) {
-    const std::vector<ClaimResult> claims = evaluate_claims(read_claims(claims_file), runs);
-    write_claims_csv(claims, options.folder / "claims.csv");
-    std::ofstream markdown(options.folder / "summary.md", std::ios::binary | std::ios::app);
-    write_claims_markdown(claims, markdown);
-    if (!markdown.flush()) throw std::runtime_error((options.folder / "summary.md").string() + ": cannot be written");
-    write_claims_latex(claims, options.folder / "claims.tex");
+  if (with_claims) write_claims(claims_file, thesis_claims_section(), "claims", runs, options.folder, false);
+  const fs::path today_claims_file = options.thesis_reference / "today-claims.toml";
+  if (!options.thesis_reference.empty() && fs::exists(today_claims_file) &&
+      write_claims(today_claims_file, today_claims_section(), "today-claims", runs, options.folder, true)) {
+    dictionary.push_back({"today-claims.csv", today_claims_file_description, &claims_file_dictionary()});
+    write_column_dictionary(options.folder, dictionary);
   }
 
   const fs::path tables = options.folder / "tables";

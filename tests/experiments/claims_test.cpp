@@ -285,3 +285,46 @@ TEST_CASE("replan report writes claims.csv, a section of summary.md and claims.t
   CHECK_THAT(contents(folder / "COLUMNS.md"), Catch::Matchers::Contains("## claims.csv"));
   fs::remove_all(folder);
 }
+
+TEST_CASE("the thesis's conclusion against today's planners reads and names our planners and settings", "[claims]") {
+  const std::vector<Claim> claims = read_claims(source("data/reference/today-claims.toml"));
+  CHECK(claims.size() >= 4);
+  const ThesisReference thesis(source("data/reference"));
+  for (const Claim& claim : claims) {
+    INFO(claim.id);
+    for (const auto* names : {&claim.a, &claim.b}) {
+      for (const std::string& planner : *names) CHECK(replan::planners::find_planner(planner));
+    }
+    for (const std::string& setting : claim.settings) CHECK(thesis.for_scenario(setting));
+  }
+}
+
+TEST_CASE("success without contact is a metric: the share of runs that reached the goal untouched", "[claims]") {
+  // Worked by hand: in every one of 10 paired runs a reaches the goal untouched, b only in
+  // the even ones, so a's share is 100 % and b's 50 %: a / b = 2. No resample can give b
+  // more than a, and one with b at 100 % (all ten draws even) is rarer than 1 in 1000, so
+  // the interval lies above 1.
+  std::vector<RunResult> runs;
+  for (int run = 0; run < 10; ++run) {
+    for (const char* planner : {"a", "b"}) {
+      RunResult result;
+      result.record.scenario = "s";
+      result.record.planner = planner;
+      result.record.run = run;
+      result.record.success = true;
+      result.record.success_without_contact = planner[0] == 'a' || run % 2 == 0;
+      result.record.time_to_goal = 10;
+      runs.push_back(result);
+    }
+  }
+  const fs::path folder = fresh_folder("claims-untouched");
+  std::ofstream(folder / "claims.toml", std::ios::binary)
+      << "[[claim]]\nid = \"u\"\nsection = \"5\"\nwords = \"w\"\nmetric = \"success_without_contact_rate\"\n"
+         "kind = \"greater\"\na = \"a\"\nb = \"b\"\nsettings = [\"s\"]\n";
+  const std::vector<ClaimResult> results = evaluate_claims(read_claims(folder / "claims.toml"), runs);
+  REQUIRE(results.size() == 1);
+  REQUIRE(results[0].comparisons.size() == 1);
+  CHECK(results[0].comparisons[0].effect == 2);
+  CHECK(results[0].verdict == Verdict::holds);
+  fs::remove_all(folder);
+}
