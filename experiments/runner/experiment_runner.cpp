@@ -8,14 +8,18 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <map>
 #include <memory>
 #include <new>
 #include <optional>
 #include <string>
 #include <system_error>
+#include <utility>
 
 #include "experiments/runner/child_process.h"
+#include "experiments/runner/cell_identity.h"
 #include "experiments/sim/simulation.h"
+#include "experiments/sim/true_world_setup.h"
 #include "geometry/base/csv.h"
 #include "geometry/base/number_text.h"
 
@@ -106,12 +110,45 @@ RunnerCounts run_all(const std::vector<PlannedRun>& runs, std::size_t jobs, cons
   std::optional<std::size_t> address_space_bytes;
   if (guards.memory_mib > 0) address_space_bytes = guards.memory_mib << 20;
 
+  // Identical runs are run once: the others wait for its row and take it under their own
+  // scenario's name. A failed row is not taken, as its message may name the scenario's
+  // file: those runs are run themselves.
+  std::vector<std::size_t> queue;                              // indices into runs, in their order
+  std::vector<std::vector<std::size_t>> waiting(runs.size());  // by the run that is run
+  std::map<std::pair<const Scenario*, const planners::PlannerDescription*>, std::string> identities;
+  std::map<std::pair<std::string, int>, std::size_t> run_of_identity;
+  std::vector<const Scenario*> scenarios;
+  for (std::size_t index = 0; index < runs.size(); ++index) {
+    const PlannedRun& planned = runs[index];
+    auto cell = identities.find({planned.scenario, planned.planner});
+    if (cell == identities.end()) {
+      cell =
+          identities
+              .emplace(std::pair(planned.scenario, planned.planner), cell_identity(*planned.scenario, *planned.planner))
+              .first;
+    }
+    const auto [first, added] = run_of_identity.emplace(std::pair(cell->second, planned.run), index);
+    if (!added) {
+      waiting[first->second].push_back(index);
+      continue;
+    }
+    queue.push_back(index);
+    if (std::ranges::find(scenarios, planned.scenario) == scenarios.end()) scenarios.push_back(planned.scenario);
+  }
+  // The children share the files the parent read (copy-on-write) instead of each reading them again.
+  const SharedWorldFiles shared_files(scenarios);
+
   RunnerCounts counts;
+  const auto record = [&](const RunRow& row) {
+    out.append(row);
+    ++counts.done;
+    if (!row.ok()) ++counts.failures;
+  };
   // Destroying a child kills it: a row that cannot be written leaves no run behind.
   std::vector<ActiveRun> active;
-  for (std::size_t next = 0; next < runs.size() || !active.empty();) {
-    for (; active.size() < slots && next < runs.size(); ++next) {
-      const PlannedRun& planned = runs[next];
+  for (std::size_t next = 0; next < queue.size() || !active.empty();) {
+    for (; active.size() < slots && next < queue.size(); ++next) {
+      const PlannedRun& planned = runs[queue[next]];
       const auto work = [&planned] { return csv_line(run_row(planned).values); };
       active.push_back({&planned, std::make_unique<ChildProcess>(work, address_space_bytes), Clock::now()});
     }
@@ -127,9 +164,16 @@ RunnerCounts run_all(const std::vector<PlannedRun>& runs, std::size_t jobs, cons
         ++run;
         continue;
       }
-      out.append(*row);
-      ++counts.done;
-      if (!row->ok()) ++counts.failures;
+      record(*row);
+      for (const std::size_t same : waiting[static_cast<std::size_t>(run->planned - runs.data())]) {
+        if (!row->ok()) {
+          queue.push_back(same);
+          continue;
+        }
+        RunRow copy = *row;
+        copy.values[runs_file_column("scenario")] = runs[same].scenario->name;
+        record(copy);
+      }
       run = active.erase(run);
     }
     progress.update(counts.done, counts.failures);

@@ -39,7 +39,9 @@ RunRow run_row(const PlannedRun& planned);
 // Runs them, at most `jobs` (at least one) at a time, each in a child process. A child
 // that dies by a signal or exits without its row is a "crashed: ..." row; one over the
 // time limit is killed and is a "timeout: ..." row. A row that cannot be written kills
-// the children still running and is rethrown. Call from a single-threaded process.
+// the children still running and is rethrown. Runs of one index in cells of one identity (cell_identity.h) are
+// run once, and a row that is ok is written under each of their names. The children share
+// the maps and positions the parent read (SharedWorldFiles). Call from a single-threaded process.
 RunnerCounts run_all(const std::vector<PlannedRun>& runs, std::size_t jobs, const RunGuards& guards,
                      RunsFileWriter& out, ProgressLine& progress);
 

@@ -1,5 +1,10 @@
 #include "experiments/sim/true_world_setup.h"
 
+#include <exception>
+#include <map>
+#include <optional>
+#include <tuple>
+
 #include "experiments/scenario/moving_positions_reader.h"
 #include "experiments/scenario/scenario_error.h"
 #include "experiments/sim/moving_obstacle_starts.h"
@@ -13,9 +18,31 @@ namespace {
 // Keeps the world's stream apart from the planner's (simulation.cpp).
 constexpr std::uint64_t world_stream = 1;
 
-}  // namespace
+// What load_true_map reads of a scenario.
+using MapSource = std::tuple<std::filesystem::path, std::optional<double>, Environment>;
 
-geometry::Map load_true_map(const Scenario& scenario) {
+MapSource map_source(const Scenario& scenario) {
+  return {scenario.map, scenario.robot_half_size, scenario.environment};
+}
+
+// What a SharedWorldFiles holds.
+struct SharedFiles {
+  std::map<MapSource, geometry::Map> maps;
+  std::map<std::filesystem::path, std::vector<MovingObstaclePosition>> positions;
+};
+
+SharedFiles& shared() {
+  static SharedFiles files;
+  return files;
+}
+
+std::vector<MovingObstaclePosition> moving_positions(const std::filesystem::path& file) {
+  const auto found = shared().positions.find(file);
+  if (found != shared().positions.end()) return found->second;
+  return read_moving_positions(file);
+}
+
+geometry::Map read_true_map(const Scenario& scenario) {
   if (scenario.map.empty()) throw ScenarioError(scenario.source.string(), 0, "names no map (the key 'map')");
   geometry::MapReadOptions options;
   options.robot_half_size = scenario.robot_half_size;
@@ -36,6 +63,33 @@ geometry::Map load_true_map(const Scenario& scenario) {
   return map;
 }
 
+}  // namespace
+
+geometry::Map load_true_map(const Scenario& scenario) {
+  const auto found = shared().maps.find(map_source(scenario));
+  if (found != shared().maps.end()) return found->second;
+  return read_true_map(scenario);
+}
+
+SharedWorldFiles::SharedWorldFiles(const std::vector<const Scenario*>& scenarios) {
+  shared() = {};
+  for (const Scenario* scenario : scenarios) {
+    try {
+      if (!shared().maps.contains(map_source(*scenario))) {
+        shared().maps.emplace(map_source(*scenario), read_true_map(*scenario));
+      }
+      const std::optional<std::filesystem::path>& positions = scenario->moving.positions;
+      if (positions && !shared().positions.contains(*positions)) {
+        shared().positions.emplace(*positions, read_moving_positions(*positions));
+      }
+    } catch (const std::exception&) {
+      // Left to the runs, which report it in their rows.
+    }
+  }
+}
+
+SharedWorldFiles::~SharedWorldFiles() { shared() = {}; }
+
 Random world_random(const Scenario& scenario, int run) {
   return Random::stream({scenario.seed, static_cast<std::uint64_t>(run), world_stream});
 }
@@ -45,7 +99,7 @@ std::vector<Square> moving_starts(const Scenario& scenario, const geometry::Map&
   std::vector<Square> given;
   StartPlacement placement;
   if (scenario.moving.positions) {
-    for (const auto& position : read_moving_positions(*scenario.moving.positions)) {
+    for (const auto& position : moving_positions(*scenario.moving.positions)) {
       given.push_back({position.centre, position.half_size});
       placement.given_origins.push_back(scenario.moving.positions->string() + ":" + std::to_string(position.line));
     }

@@ -15,7 +15,21 @@ namespace replan::experiments {
 
 // The scenario's map, every static obstacle hidden in the unknown environment. Throws
 // ScenarioError when it names no map, gives no start or goal, or the start collides.
+// A copy of the shared map while a SharedWorldFiles holds it.
 geometry::Map load_true_map(const Scenario& scenario);
+
+// While it lives, load_true_map and moving_starts copy these scenarios' maps and moving
+// obstacles' positions from this process's memory instead of reading and checking the
+// files again: a parent that forks its runs reads each file once and its children share
+// it (copy-on-write). A file that cannot be read is left out, so its runs meet the error
+// themselves. One at a time.
+class SharedWorldFiles {
+ public:
+  explicit SharedWorldFiles(const std::vector<const Scenario*>& scenarios);
+  ~SharedWorldFiles();
+  SharedWorldFiles(const SharedWorldFiles&) = delete;
+  SharedWorldFiles& operator=(const SharedWorldFiles&) = delete;
+};
 
 // The stream of run `run` that places and then moves the moving obstacles.
 Random world_random(const Scenario& scenario, int run);
