@@ -1,6 +1,8 @@
 #include "planners/catalogue/planner_catalogue.h"
 
 #include <algorithm>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 #include "planners/catalogue/plugin_loader.h"
@@ -14,6 +16,7 @@
 #include "planners/rrt/retraction_rrt.h"
 #include "planners/rrt/rrt.h"
 #include "planners/rrt/rrt_connect.h"
+#include "planners/safety/velocity_obstacle_planner.h"
 #ifdef REPLAN_WITH_OMPL
 #include "planners/ompl/ompl_planners.h"
 #endif
@@ -29,7 +32,25 @@ const std::vector<PlannerDescription>& planner_catalogue() {
   return catalogue;
 }
 
+namespace {
+
+// NAME+vo, built once per name on first use; descriptions are handed out by address.
+const PlannerDescription& wrapped_in_velocity_obstacles(const PlannerDescription& wrapped) {
+  static std::mutex guard;
+  static std::map<std::string, PlannerDescription, std::less<>> built;
+  const std::lock_guard lock(guard);
+  auto found = built.find(wrapped.name);
+  if (found == built.end()) found = built.emplace(wrapped.name, with_velocity_obstacles(wrapped)).first;
+  return found->second;
+}
+
+}  // namespace
+
 const PlannerDescription* find_planner(std::string_view name) {
+  if (name.ends_with(velocity_obstacle_suffix)) {
+    const PlannerDescription* wrapped = find_planner(name.substr(0, name.size() - velocity_obstacle_suffix.size()));
+    return wrapped ? &wrapped_in_velocity_obstacles(*wrapped) : nullptr;
+  }
   if (name.starts_with("ompl:")) {
 #ifdef REPLAN_WITH_OMPL
     return &ompl_planner(name);

@@ -16,7 +16,7 @@
 // Raised whenever a header a plugin compiles against changes what crosses the boundary
 // (PlannerDescription, PlannerSetup, Planner, PlanningContext, the registry); a plugin
 // that reports another number is refused.
-#define REPLAN_PLUGIN_INTERFACE_VERSION 1
+#define REPLAN_PLUGIN_INTERFACE_VERSION 2
 
 extern "C" {
 // The REPLAN_PLUGIN_INTERFACE_VERSION the plugin was compiled with.

@@ -43,8 +43,9 @@ class Planner {
 
   // The robot's position first.
   const Path& path() const { return path_; }
-  // Moves the robot `distance` along the path; returns the polyline it drives.
-  std::vector<geometry::Point> advance_robot(double distance) { return path_.advance(distance); }
+  // Moves the robot `distance` along the path; returns the polyline it drives. A safety
+  // layer (planners/safety/) overrides it to choose a step of its own.
+  virtual std::vector<geometry::Point> advance_robot(double distance) { return path_.advance(distance); }
   // How many times the planner started a search from scratch.
   std::uint64_t restarts() const { return restarts_; }
 

@@ -17,8 +17,8 @@ const std::vector<Layer>& layers() {
       return below;
     };
     const auto planners_core = with(geometry, {"planners/core"});
-    const auto all_planners =
-        with(with(planners_core, families), {"planners/multistage", "planners/ompl", "planners/catalogue"});
+    const auto all_planners = with(with(planners_core, families),
+                                   {"planners/multistage", "planners/ompl", "planners/safety", "planners/catalogue"});
     std::vector<Layer> table = {
         {"geometry/base", {}},
         {"geometry/exact", {"geometry/base"}},
@@ -30,6 +30,7 @@ const std::vector<Layer>& layers() {
     for (const std::string& family : families) table.push_back({family, planners_core});
     table.push_back({"planners/multistage", with(planners_core, {"planners/epn"})});
     table.push_back({"planners/ompl", planners_core});
+    table.push_back({"planners/safety", planners_core});
     table.push_back({"planners/catalogue", all_planners});
     table.push_back({"experiments/scenario", all_planners});
     table.push_back({"experiments/sim", with(all_planners, {"experiments/scenario"})});

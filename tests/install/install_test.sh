@@ -100,7 +100,7 @@ step "the broken plugin is refused"
 if "$replan" --plugin "$broken" list-planners 2>"$scratch/refused.txt"; then
   fail "a plugin for another interface version was loaded"
 fi
-grep -q "plugin $broken: built for plugin interface version 2, but this replan has version 1" \
+grep -q "plugin $broken: built for plugin interface version 3, but this replan has version 2" \
   "$scratch/refused.txt" || fail "unclear refusal: $(cat "$scratch/refused.txt")"
 
 step "a second plugin with a planner name replan has is refused"
