@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "experiments/runner/conformance.h"
+#include "experiments/scenario/planner_parameters.h"
+#include "experiments/scenario/scenario_error.h"
 #include "planners/catalogue/make_planner.h"
 #include "planners/catalogue/planner_catalogue.h"
 #include "support/swept_oracle.h"
@@ -122,4 +124,19 @@ TEST_CASE("wrapped planners pass every conformance check", "[vo][conformance]") 
       CHECK(check.passed);
     }
   }
+}
+
+TEST_CASE("a scenario sets a wrapped planner's parameters and the layer's under NAME+vo", "[vo][parameters]") {
+  replan::experiments::Scenario scenario;
+  scenario.source = "s.toml";
+  scenario.planner_parameters["multistage+vo"] = {{"vicinity", {std::int64_t{3}, 5}}, {"vo_margin", {2.5, 6}}};
+  replan::experiments::check_planner_names(scenario);
+  const PlannerDescription& wrapped = planner_named("multistage+vo");
+  const ParameterValues values = replan::experiments::resolve_planner_parameters(scenario, wrapped);
+  CHECK(values.at("vicinity") == 3);
+  CHECK(values.at("vo_margin") == 2.5);
+  CHECK(values.at("vo_horizon_ticks") == 20);
+  scenario.planner_parameters["multistage+vo"] = {{"vo_margni", {2.5, 7}}};
+  CHECK_THROWS_WITH(replan::experiments::resolve_planner_parameters(scenario, wrapped),
+                    Catch::Contains("s.toml:7") && Catch::Contains("did you mean 'vo_margin'?"));
 }
