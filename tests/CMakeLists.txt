@@ -166,7 +166,7 @@ target_link_libraries(replan_wrong_version_plugin PRIVATE replan_plugin)
 set_target_properties(replan_wrong_version_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/wrong-version)
 add_dependencies(replan_tests replan_example_plugin replan_wrong_version_plugin)
 add_cli_failure(plugin_wrong_version
-                "plugin .*libreplan_wrong_version_plugin.so: built for plugin interface version 2, but this replan has version 1"
+                "plugin .*libreplan_wrong_version_plugin.so: built for plugin interface version [0-9]+, but this replan has version [0-9]+: rebuild it"
                 --plugin $<TARGET_FILE:replan_wrong_version_plugin> list-planners)
 add_cli_failure(plugin_missing "plugin-absent.so" list-planners --plugin plugin-absent.so)
 add_test(NAME cli_plugin_lists_its_planner COMMAND replan list-planners --plugin $<TARGET_FILE:replan_example_plugin>)
