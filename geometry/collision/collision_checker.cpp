@@ -21,7 +21,8 @@ CollisionChecker::CollisionChecker(const Box& map_bounds, double robot_half_size
     : map_bounds_(map_bounds),
       robot_half_size_(robot_half_size),
       free_bounds_(deflate(map_bounds, robot_half_size)),
-      static_index_(map_bounds, cell_size) {
+      static_index_(map_bounds, cell_size),
+      moving_(map_bounds, cell_size) {
   if (!(robot_half_size >= 0) || !std::isfinite(robot_half_size)) {
     throw std::invalid_argument("CollisionChecker: the robot half-size must be finite and non-negative");
   }

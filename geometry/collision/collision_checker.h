@@ -1,6 +1,6 @@
 // The one door through which planners ask whether the robot may be somewhere or move
 // somewhere. It holds what the robot knows (static obstacles in a grid index, moving
-// obstacles in a small set), answers in configuration space (obstacles inflated by the
+// obstacles in a grid of their own), answers in configuration space (obstacles inflated by the
 // robot's half-size, so the robot is a point), and counts every question: the thesis's
 // collision checks (C.C.).
 //

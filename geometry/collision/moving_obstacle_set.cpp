@@ -8,37 +8,84 @@
 
 namespace replan::geometry {
 
+MovingObstacleSet::MovingObstacleSet(const Box& domain, double cell_size)
+    : grid_(domain, cell_size), cells_(grid_.cell_count()) {}
+
+void MovingObstacleSet::file(std::uint32_t slot) {
+  filed_under_[slot] = grid_.cells_of(boxes_[slot].box);
+  grid_.for_each_cell(filed_under_[slot], [&](std::size_t cell) { cells_[cell].push_back(slot); });
+}
+
+void MovingObstacleSet::unfile(std::uint32_t slot) {
+  grid_.for_each_cell(filed_under_[slot], [&](std::size_t cell) {
+    std::vector<std::uint32_t>& slots = cells_[cell];
+    *std::find(slots.begin(), slots.end(), slot) = slots.back();
+    slots.pop_back();
+  });
+}
+
 void MovingObstacleSet::set(ObstacleId id, const Box& box) {
-  const auto found = std::find_if(boxes_.begin(), boxes_.end(), [id](const IndexedBox& b) { return b.id == id; });
-  if (found == boxes_.end()) {
+  const auto [found, inserted] = slot_of_.try_emplace(id, static_cast<std::uint32_t>(boxes_.size()));
+  const std::uint32_t slot = found->second;
+  if (inserted) {
     boxes_.push_back({box, id});
-  } else {
-    found->box = box;
+    filed_under_.emplace_back();
+    file(slot);
+    return;
   }
+  boxes_[slot].box = box;
+  if (grid_.cells_of(box) == filed_under_[slot]) return;
+  unfile(slot);
+  file(slot);
 }
 
 void MovingObstacleSet::erase(ObstacleId id) {
-  const auto found = std::find_if(boxes_.begin(), boxes_.end(), [id](const IndexedBox& b) { return b.id == id; });
-  if (found == boxes_.end()) throw std::invalid_argument("MovingObstacleSet::erase: no such obstacle");
-  boxes_.erase(found);
+  const auto found = slot_of_.find(id);
+  if (found == slot_of_.end()) throw std::invalid_argument("MovingObstacleSet::erase: no such obstacle");
+  // Rare (a moving obstacle leaves the world): keep the order of the rest, refile all.
+  const std::uint32_t erased = found->second;
+  for (std::uint32_t slot = 0; slot < boxes_.size(); ++slot) unfile(slot);
+  boxes_.erase(boxes_.begin() + erased);
+  filed_under_.pop_back();
+  slot_of_.erase(found);
+  for (std::uint32_t slot = 0; slot < boxes_.size(); ++slot) {
+    slot_of_[boxes_[slot].id] = slot;
+    file(slot);
+  }
 }
 
 bool MovingObstacleSet::is_free(Point p) const {
-  return std::none_of(boxes_.begin(), boxes_.end(), [p](const IndexedBox& b) { return contains(b.box, p); });
+  const auto& slots = cells_[grid_.cell_index(p)];
+  return std::none_of(slots.begin(), slots.end(), [&](std::uint32_t slot) { return contains(boxes_[slot].box, p); });
 }
 
 bool MovingObstacleSet::is_free(const Segment& s) const {
-  return std::none_of(boxes_.begin(), boxes_.end(),
-                      [&s](const IndexedBox& b) { return exact::segment_meets_box(s, b.box); });
+  return !grid_.walk(
+      s,
+      [&](std::size_t cell) {
+        return std::any_of(cells_[cell].begin(), cells_[cell].end(),
+                           [&](std::uint32_t slot) { return exact::segment_meets_box(s, boxes_[slot].box); });
+      },
+      [](double) { return false; });
 }
 
 std::optional<Contact> MovingObstacleSet::first_contact(const Segment& s) const {
+  // An obstacle in several cells is met more than once; keep_first makes that harmless.
   std::optional<Contact> first;
-  for (const IndexedBox& b : boxes_) {
-    if (!exact::segment_meets_box(s, b.box)) continue;
-    const double t = entry_parameter(s, b.box);
-    keep_first(first, {b.id, t, point_at(s, t)});
-  }
+  grid_.walk(
+      s,
+      [&](std::size_t cell) {
+        for (const std::uint32_t slot : cells_[cell]) {
+          const IndexedBox& b = boxes_[slot];
+          if (!exact::segment_meets_box(s, b.box)) continue;
+          const double t = entry_parameter(s, b.box);
+          keep_first(first, {b.id, t, point_at(s, t)});
+        }
+        return false;
+      },
+      [&](double unvisited_entry_bound) {
+        return first && first->parameter + entry_order_tolerance < unvisited_entry_bound;
+      });
   return first;
 }
 

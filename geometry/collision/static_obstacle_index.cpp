@@ -1,50 +1,22 @@
 #include "geometry/collision/static_obstacle_index.h"
 
-#include <stdexcept>
+#include <algorithm>
 
 #include "geometry/exact/exact_segment_box.h"
 #include "geometry/exact/segment_box.h"
 
 namespace replan::geometry {
 
-namespace {
-
-// Far above the rounding error of entry parameters in [0, 1].
-constexpr double entry_order_tolerance = 1e-9;
-
-int cells_along(double length, double cell_size) {
-  return std::max(1, static_cast<int>(std::ceil(length / cell_size)));
-}
-
-}  // namespace
-
 StaticObstacleIndex::StaticObstacleIndex(const Box& domain, double cell_size)
-    : domain_(domain),
-      cell_size_(cell_size),
-      inverse_cell_size_(1.0 / cell_size),
-      columns_(cells_along(domain.width(), cell_size)),
-      rows_(cells_along(domain.height(), cell_size)),
-      cells_(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_)) {
-  if (!(cell_size > 0) || !std::isfinite(cell_size)) {
-    throw std::invalid_argument("StaticObstacleIndex: the cell size must be positive and finite");
-  }
-  if (!(domain.min.x <= domain.max.x && domain.min.y <= domain.max.y)) {
-    throw std::invalid_argument("StaticObstacleIndex: the domain is not a box");
-  }
-}
+    : grid_(domain, cell_size), cells_(grid_.cell_count()) {}
 
 void StaticObstacleIndex::insert(ObstacleId id, const Box& box) {
   boxes_.push_back({box, id});
-  for (int row = row_of(box.min.y); row <= row_of(box.max.y); ++row) {
-    for (int column = column_of(box.min.x); column <= column_of(box.max.x); ++column) {
-      cells_[static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(column)]
-          .push_back({box, id});
-    }
-  }
+  grid_.for_each_cell(grid_.cells_of(box), [&](std::size_t cell) { cells_[cell].push_back({box, id}); });
 }
 
 bool StaticObstacleIndex::is_free(Point p) const {
-  const auto& candidates = cell(column_of(p.x), row_of(p.y));
+  const auto& candidates = cells_[grid_.cell_index(p)];
   return std::none_of(candidates.begin(), candidates.end(),
                       [p](const IndexedBox& candidate) { return contains(candidate.box, p); });
 }

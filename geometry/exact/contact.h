@@ -17,6 +17,10 @@ struct Contact {
   Point point;              // the segment's point at that parameter (rounded construction)
 };
 
+// Far above the rounding error of entry parameters in [0, 1]: a contact whose rounded
+// parameter is more than this beyond another's cannot truly come first.
+inline constexpr double entry_order_tolerance = 1e-9;
+
 // Keeps in `first` whichever contact comes first along the segment, ties to the lesser
 // id, so the answer does not depend on the order obstacles are visited in.
 inline void keep_first(std::optional<Contact>& first, const Contact& candidate) {
