@@ -5,11 +5,11 @@
 #include <benchmark/benchmark.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <random>
 #include <vector>
 
 #include "geometry/collision/map_collision_checker.h"
 #include "geometry/maps/map_reader.h"
+#include "rrt_segments.h"
 #include "support/floating_slab_test.h"
 
 namespace {
@@ -22,18 +22,8 @@ const Map& map_2() {
   return map;
 }
 
-// RRT-sized motions, 5 to 100 units, from uniform points of the map.
-std::vector<Segment> rrt_segments() {
-  std::mt19937_64 random(42);
-  std::uniform_real_distribution<double> x(0, 800), y(0, 600), length(5, 100), angle(0, 6.283185307179586);
-  std::vector<Segment> segments;
-  for (int i = 0; i < 4096; ++i) {
-    const Point p{x(random), y(random)};
-    const double l = length(random), a = angle(random);
-    segments.push_back({p, {p.x + l * std::cos(a), p.y + l * std::sin(a)}});
-  }
-  return segments;
-}
+// RRT-sized motions on map 2.
+std::vector<Segment> rrt_segments() { return replan::benchmarks::rrt_segments({{0, 0}, {800, 600}}); }
 
 void SegmentLoopOverAllRectanglesCgal(benchmark::State& state) {
   const auto segments = rrt_segments();
