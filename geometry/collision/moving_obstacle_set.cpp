@@ -60,6 +60,7 @@ bool MovingObstacleSet::is_free(Point p) const {
 }
 
 bool MovingObstacleSet::is_free(const Segment& s) const {
+  if (boxes_.empty()) return true;  // static maps: no walk over empty cells
   return !grid_.walk(
       s,
       [&](std::size_t cell) {
@@ -72,6 +73,7 @@ bool MovingObstacleSet::is_free(const Segment& s) const {
 std::optional<Contact> MovingObstacleSet::first_contact(const Segment& s) const {
   // An obstacle in several cells is met more than once; keep_first makes that harmless.
   std::optional<Contact> first;
+  if (boxes_.empty()) return first;
   grid_.walk(
       s,
       [&](std::size_t cell) {
