@@ -16,8 +16,8 @@
 #include <system_error>
 #include <utility>
 
-#include "experiments/runner/child_process.h"
 #include "experiments/runner/cell_identity.h"
+#include "experiments/runner/child_process.h"
 #include "experiments/sim/simulation.h"
 #include "experiments/sim/true_world_setup.h"
 #include "geometry/base/csv.h"

@@ -10,8 +10,9 @@ const std::vector<Layer>& layers() {
   static const std::vector<Layer> all = [] {
     const std::vector<std::string> geometry = {"geometry/base", "geometry/exact", "geometry/nearest", "geometry/maps",
                                                "geometry/collision"};
-    const std::vector<std::string> families = {"planners/rrt", "planners/drrt", "planners/mprrt", "planners/ret",
-                                               "planners/epn", "planners/lattice", "planners/rrtx", "planners/rtrrtstar"};
+    const std::vector<std::string> families = {"planners/rrt",  "planners/drrt",     "planners/mprrt",
+                                               "planners/ret",  "planners/epn",      "planners/lattice",
+                                               "planners/rrtx", "planners/rtrrtstar"};
     const auto with = [](std::vector<std::string> below, const std::vector<std::string>& more) {
       below.insert(below.end(), more.begin(), more.end());
       return below;
