@@ -242,9 +242,10 @@ TEST_CASE("a bad claims file is refused naming its line and the problem", "[clai
   CHECK_THAT(claims_error("[[claim]\n"), Contains("claims.toml:1:"));
 }
 
-TEST_CASE("the thesis's claims file reads, names our planners and the thesis's settings", "[claims]") {
-  const std::vector<Claim> claims = read_claims(source("data/reference/claims.toml"));
-  CHECK(claims.size() >= 15);
+namespace {
+
+// Every planner a bundled claims file names is one of ours, every setting one of the thesis's.
+void check_names(const std::vector<Claim>& claims) {
   const ThesisReference thesis(source("data/reference"));
   for (const Claim& claim : claims) {
     INFO(claim.id);
@@ -254,6 +255,14 @@ TEST_CASE("the thesis's claims file reads, names our planners and the thesis's s
     for (const std::string& setting : claim.settings) CHECK(thesis.for_scenario(setting));
     if (claim.baseline) CHECK(thesis.for_scenario(*claim.baseline));
   }
+}
+
+}  // namespace
+
+TEST_CASE("the thesis's claims file reads, names our planners and the thesis's settings", "[claims]") {
+  const std::vector<Claim> claims = read_claims(source("data/reference/claims.toml"));
+  CHECK(claims.size() >= 15);
+  check_names(claims);
 }
 
 TEST_CASE("replan report writes claims.csv, a section of summary.md and claims.tex", "[claims]") {
@@ -289,14 +298,7 @@ TEST_CASE("replan report writes claims.csv, a section of summary.md and claims.t
 TEST_CASE("the thesis's conclusion against today's planners reads and names our planners and settings", "[claims]") {
   const std::vector<Claim> claims = read_claims(source("data/reference/today-claims.toml"));
   CHECK(claims.size() >= 4);
-  const ThesisReference thesis(source("data/reference"));
-  for (const Claim& claim : claims) {
-    INFO(claim.id);
-    for (const auto* names : {&claim.a, &claim.b}) {
-      for (const std::string& planner : *names) CHECK(replan::planners::find_planner(planner));
-    }
-    for (const std::string& setting : claim.settings) CHECK(thesis.for_scenario(setting));
-  }
+  check_names(claims);
 }
 
 TEST_CASE("success without contact is a metric: the share of runs that reached the goal untouched", "[claims]") {
