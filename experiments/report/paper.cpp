@@ -14,6 +14,7 @@
 #include "experiments/report/external_program.h"
 #include "experiments/report/figures.h"
 #include "experiments/report/report_latex.h"
+#include "experiments/report/report_thesis.h"
 #include "experiments/runner/experiment_manifest.h"
 #include "experiments/runner/experiment_runs_file.h"
 
@@ -85,10 +86,8 @@ FolderFacts read_facts(const fs::path& folder) {
     }
   }
   facts.thesis = std::ranges::any_of(facts.scenarios, is_thesis_scenario);
-  static const std::set<std::string> thesis_planners{"multistage", "rrt-epn",     "drrt-noadv",
-                                                     "drrt-adv",   "mprrt-noadv", "mprrt-adv"};
-  facts.modern = std::ranges::any_of(facts.planners,
-                                     [](const std::string& planner) { return !thesis_planners.contains(planner); });
+  facts.modern =
+      std::ranges::any_of(facts.planners, [](const std::string& planner) { return !is_thesis_planner(planner); });
   facts.manifest = read_manifest(folder);
   // "out/tiny/" names its folder too.
   const fs::path absolute = fs::absolute(folder).lexically_normal();

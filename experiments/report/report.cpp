@@ -45,19 +45,20 @@ const std::vector<ColumnEntry>& summary_file_dictionary() {
   return columns;
 }
 
-// One claims file decided on the runs: STEM.csv, a section of summary.md and STEM.tex.
-// Returns false, writing nothing, for today's claims when none of them has data.
-bool write_claims(const std::filesystem::path& claims_file, const ClaimsSection& section, const std::string& stem,
-                  const std::vector<RunResult>& runs, const std::filesystem::path& folder, bool only_with_data) {
-  const std::vector<ClaimResult> claims = evaluate_claims(read_claims(claims_file), runs);
-  const auto without_data = [](const ClaimResult& claim) { return claim.verdict == ClaimResult::Verdict::no_data; };
-  if (only_with_data && std::ranges::all_of(claims, without_data)) return false;
+// Whether any claim has data: today's claims are left out of a report their planners did not run in.
+bool any_with_data(const std::vector<ClaimResult>& claims) {
+  return std::ranges::any_of(claims,
+                             [](const ClaimResult& claim) { return claim.verdict != ClaimResult::Verdict::no_data; });
+}
+
+// Claims decided on the runs: STEM.csv, a section of summary.md and STEM.tex.
+void write_claims(const std::vector<ClaimResult>& claims, const ClaimsSection& section, const std::string& stem,
+                  const std::filesystem::path& folder) {
   write_claims_csv(claims, folder / (stem + ".csv"));
   std::ofstream markdown(folder / "summary.md", std::ios::binary | std::ios::app);
   write_claims_markdown(claims, section, markdown);
   if (!markdown.flush()) throw std::runtime_error((folder / "summary.md").string() + ": cannot be written");
   write_claims_latex(claims, section, folder / (stem + ".tex"));
-  return true;
 }
 
 }  // namespace
@@ -74,6 +75,15 @@ void write_report(const ReportOptions& options) {
       {"runs.csv", runs_file_description, &runs_file_dictionary()},
       {"summary.csv", "One row per (scenario, planner), written by `replan report`.", &summary_file_dictionary()}};
   if (with_claims) dictionary.push_back({"claims.csv", claims_file_description, &claims_file_dictionary()});
+  const fs::path today_claims_file = options.thesis_reference / "today-claims.toml";
+  std::vector<ClaimResult> today_claims;
+  if (!options.thesis_reference.empty() && fs::exists(today_claims_file)) {
+    today_claims = evaluate_claims(read_claims(today_claims_file), runs);
+  }
+  const bool with_today_claims = any_with_data(today_claims);
+  if (with_today_claims) {
+    dictionary.push_back({"today-claims.csv", today_claims_file_description, &claims_file_dictionary()});
+  }
   write_column_dictionary(options.folder, dictionary);
 
   std::optional<ThesisReference> thesis;
@@ -92,13 +102,10 @@ void write_report(const ReportOptions& options) {
   }
   write_rankings_latex(rankings, options.folder / "rankings.tex");
   write_standings_latex(standing, options.folder / "standings.tex");
-  if (with_claims) write_claims(claims_file, thesis_claims_section(), "claims", runs, options.folder, false);
-  const fs::path today_claims_file = options.thesis_reference / "today-claims.toml";
-  if (!options.thesis_reference.empty() && fs::exists(today_claims_file) &&
-      write_claims(today_claims_file, today_claims_section(), "today-claims", runs, options.folder, true)) {
-    dictionary.push_back({"today-claims.csv", today_claims_file_description, &claims_file_dictionary()});
-    write_column_dictionary(options.folder, dictionary);
+  if (with_claims) {
+    write_claims(evaluate_claims(read_claims(claims_file), runs), thesis_claims_section(), "claims", options.folder);
   }
+  if (with_today_claims) write_claims(today_claims, today_claims_section(), "today-claims", options.folder);
 
   const fs::path tables = options.folder / "tables";
   fs::create_directories(tables);

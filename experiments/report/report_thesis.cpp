@@ -99,6 +99,10 @@ std::optional<std::string> planner_for_thesis_name(std::string_view thesis_plann
   return std::string(found->ours);
 }
 
+bool is_thesis_planner(std::string_view planner) {
+  return std::ranges::find(planner_names, planner, &PlannerName::ours) != planner_names.end();
+}
+
 ThesisReference::ThesisReference(const fs::path& folder) {
   const auto read = [this](const fs::path& file, bool sweep) {
     const ReferenceTable table(file);

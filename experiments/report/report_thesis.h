@@ -28,6 +28,8 @@ struct ThesisResults {
 // Our planner's name for one of the thesis's ("Multi-stage" -> "multistage"); nullopt for
 // a name the thesis does not use.
 std::optional<std::string> planner_for_thesis_name(std::string_view thesis_planner);
+// Whether one of our planners is one of the six the thesis compares ("drrt-adv": yes).
+bool is_thesis_planner(std::string_view planner);
 
 class ThesisReference {
  public:
