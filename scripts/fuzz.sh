@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets of tests/fuzz (clang, ASan and UBSan) in build/fuzz and runs
+# Builds the libFuzzer targets of tests/fuzz (clang, ASan and UBSan) in build/sanitize and runs
 # each for SECONDS_PER_TARGET (default 30) over a copy of its seeds, tests/fuzz/corpus/TARGET.
 # Prints the executions and crashes of each; exits non-zero on any crash, sanitizer report,
-# leak or hang, whose input is kept in build/fuzz/findings/TARGET/.
+# leak or hang, whose input is kept in build/sanitize/findings/TARGET/.
 # Usage: scripts/fuzz.sh [--keep] [SECONDS_PER_TARGET] [TARGET...]
 #   --keep  merges the inputs that reached new code into tests/fuzz/corpus/TARGET (-merge=1).
 set -euo pipefail
@@ -18,12 +18,8 @@ targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   for corpus in "$root"/tests/fuzz/corpus/*/; do targets+=("$(basename "$corpus")"); done
 fi
-build_dir=$root/build/fuzz
-
-"$root/scripts/install-deps.sh"
-cmake -S "$root" -B "$build_dir" -DCMAKE_CXX_COMPILER=clang++-14 -DREPLAN_FUZZ=ON -DREPLAN_SANITIZE=ON \
-  -DREPLAN_WERROR=ON -DREPLAN_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$build_dir" -j"$(nproc)" --target replan_fuzzers
+build_dir=$root/build/sanitize
+"$root/scripts/sanitize-build.sh" --target replan_fuzzers
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -16,13 +16,12 @@ echo "== build with -Werror, then the tests"
 "$root/scripts/build.sh" "$root/build/test-release" -DREPLAN_WERROR=ON
 ctest --test-dir "$root/build/test-release" --output-on-failure -j"$(nproc)"
 
-echo "== the tests under ASan and UBSan"
-"$root/scripts/build.sh" "$root/build/test-sanitize" -DREPLAN_WERROR=ON -DREPLAN_SANITIZE=ON \
-  -DREPLAN_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+echo "== the tests under ASan and UBSan (clang), in the build the fuzz targets share"
+"$root/scripts/sanitize-build.sh"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir "$root/build/test-sanitize" --output-on-failure -j"$(nproc)" --label-exclude integration
+  ctest --test-dir "$root/build/sanitize" --output-on-failure -j"$(nproc)" --label-exclude integration
 
 echo "== fuzzing"
-# 8 s a target: with the clang build (about 4 minutes of 2 cores from cold) the step stays
-# under 6 minutes; long runs are scripts/fuzz.sh with more seconds.
+# 8 s a target over the sanitized build above (nothing left to compile), about 90 s in all;
+# long runs are scripts/fuzz.sh with more seconds.
 "$root/scripts/fuzz.sh" 8

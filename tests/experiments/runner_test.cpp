@@ -248,7 +248,7 @@ TEST_CASE("a folder's runs are not resumed after the experiment file was edited;
           "[runner][provenance]") {
   const fs::path inputs = scratch.fresh("edited-experiment");
   fs::create_directories(inputs);
-  const auto copy_experiment = [&inputs](const fs::path& to) {
+  const auto copy_experiment = [](const fs::path& to) {
     std::string text = contents(experiment("tiny"));
     // The copy's scenarios are those of the original, wherever it lies.
     const std::string folder = (fs::path(REPLAN_SOURCE_DIR) / "tests/data/experiments").string() + "/";
