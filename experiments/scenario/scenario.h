@@ -42,6 +42,9 @@ struct MovingObstacles {
   // Speeds are drawn uniformly in this range, as fractions of the robot's speed (§4.1.1).
   double min_speed_fraction = 0.10;
   double max_speed_fraction = 0.55;
+  // Both fractions times this: the sensitivity sweep's one knob for obstacle speed, 1 keeping
+  // the thesis's 10 % to 55 %.
+  double speed_scale = 1.0;
   // Mean simulated seconds between random heading changes (exponentially distributed):
   // about a robot-width of travel at the slowest speed, so motion looks unpredictable.
   double mean_run_seconds = 1.0;
@@ -95,6 +98,15 @@ struct Scenario {
   // [planners.NAME] tables: parameter settings by planner name, checked by the catalogue.
   std::map<std::string, PlannerParameters> planner_parameters;
 };
+
+// The moving obstacles' slowest and fastest speeds, map units per second: the fractions,
+// scaled, of the robot's speed.
+inline double min_moving_speed(const Scenario& scenario) {
+  return scenario.moving.min_speed_fraction * scenario.moving.speed_scale * scenario.robot_speed;
+}
+inline double max_moving_speed(const Scenario& scenario) {
+  return scenario.moving.max_speed_fraction * scenario.moving.speed_scale * scenario.robot_speed;
+}
 
 std::string_view to_string(Environment environment);
 std::string_view to_string(ClockMode mode);

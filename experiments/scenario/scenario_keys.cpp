@@ -274,6 +274,12 @@ std::vector<ScenarioKey> make_scenario_keys() {
           "moving.max_speed_fraction", Sign::non_negative, [](auto& s) -> auto& { return s.moving.max_speed_fraction; },
           "Fastest moving-obstacle speed, as a fraction of the robot's (55 % in the thesis)."),
       number_key(
+          "moving.speed_scale", Sign::non_negative, [](auto& s) -> auto& { return s.moving.speed_scale; },
+          "Both speed fractions are multiplied by this: 1 keeps the thesis's 10 % to 55 %; the sensitivity sweep "
+          "varies it to see where a verdict turns. At most 10, where the fastest obstacle does 5.5 robot speeds and "
+          "a tick's step (41 units at the defaults) is already four obstacle widths.",
+          {}, 10),
+      number_key(
           "moving.mean_run_seconds", Sign::positive, [](auto& s) -> auto& { return s.moving.mean_run_seconds; },
           "Mean simulated seconds between an obstacle's random heading changes (exponentially distributed): about a "
           "robot-width of travel at the slowest speed, so motion looks unpredictable."),

@@ -25,8 +25,7 @@ std::vector<ExecutionContact> check_execution(const Scenario& scenario, int run,
   const geometry::Map map = load_true_map(scenario);
   Random random = world_random(scenario, run);
   std::vector<Square> starts = moving_starts(scenario, map, random);
-  MovingObstacleMotion motion(map, std::move(starts), scenario.moving.min_speed_fraction * scenario.robot_speed,
-                              scenario.moving.max_speed_fraction * scenario.robot_speed,
+  MovingObstacleMotion motion(map, std::move(starts), min_moving_speed(scenario), max_moving_speed(scenario),
                               scenario.moving.mean_run_seconds, std::move(random));
   const geometry::CollisionChecker boundary_checker =
       geometry::make_collision_checker(map, geometry::HiddenObstacles::included);

@@ -109,7 +109,7 @@ std::vector<Square> moving_starts(const Scenario& scenario, const geometry::Map&
   placement.robot = {*map.start, map.robot_half_size};
   // Half a second of the fastest obstacle's travel: no run starts with a
   // collision forced.
-  placement.robot_clearance = 0.5 * scenario.moving.max_speed_fraction * scenario.robot_speed;
+  placement.robot_clearance = 0.5 * max_moving_speed(scenario);
   return complete_starts(map, std::move(given), placement, random);
 }
 

@@ -189,20 +189,21 @@ TEST_CASE("every key lands in its own field", "[scenario]") {
   CHECK(scenario.moving.min_speed_fraction == 0);
   CHECK(scenario.moving.max_speed_fraction == 1.5);
   CHECK(scenario.moving.mean_run_seconds == 2);
+  CHECK(scenario.moving.speed_scale == 2);
   CHECK(scenario.moving.positions == normal(source_dir / "tests" / "data" / "scenarios" / "small.moving.txt"));
 
   REQUIRE(scenario.planner_parameters.size() == 2);
   const auto& multi_stage = scenario.planner_parameters.at("multi-stage");
   REQUIRE(multi_stage.size() == 2);
   CHECK(std::get<std::int64_t>(multi_stage.at("restart_seconds").value) == 1);
-  CHECK(multi_stage.at("restart_seconds").line == 28);
+  CHECK(multi_stage.at("restart_seconds").line == 29);
   CHECK(std::get<bool>(multi_stage.at("verbose").value));
-  CHECK(multi_stage.at("verbose").line == 29);
+  CHECK(multi_stage.at("verbose").line == 30);
   const auto& drrt = scenario.planner_parameters.at("drrt");
   CHECK(std::get<double>(drrt.at("waypoint_probability").value) == 0.4);
-  CHECK(drrt.at("waypoint_probability").line == 32);
+  CHECK(drrt.at("waypoint_probability").line == 33);
   CHECK(std::get<std::string>(drrt.at("variant").value) == "adv");
-  CHECK(drrt.at("variant").line == 33);
+  CHECK(drrt.at("variant").line == 34);
   // Every key differs from its default, so each key was checked above.
   const std::vector<std::string> read = key_values(scenario);
   const std::vector<std::string> defaults = key_values(Scenario{});

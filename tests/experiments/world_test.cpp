@@ -1,6 +1,7 @@
 #include "experiments/sim/world.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "experiments/sim/robot_motion.h"
 #include "experiments/sim/square.h"
@@ -54,4 +55,33 @@ TEST_CASE("changes pile up until the planner has seen them", "[world]") {
   REQUIRE(world.changes().moved.size() == 1);
   CHECK(same_box(world.changes().moved[0].before, before_tick));
   CHECK(world.changes().appeared.empty());
+}
+
+// moving.speed_scale multiplies both fractions of the robot's speed: with the fractions
+// equal, every obstacle runs at fraction x scale x robot speed, in the heading it would
+// have had unscaled (the same stream draws it).
+TEST_CASE("the obstacles' speed scale multiplies their speed, not their headings", "[world]") {
+  const auto map =
+      replan::geometry::read_map(std::filesystem::path(REPLAN_SOURCE_DIR) / "tests/data/worlds/corridor.rmap");
+  const auto displacement = [&map](double scale) {
+    Scenario scenario;
+    scenario.environment = Environment::dynamic;
+    scenario.robot_speed = 100;
+    scenario.moving.count = 1;
+    scenario.moving.half_size = 2;
+    scenario.moving.min_speed_fraction = 0.1;
+    scenario.moving.max_speed_fraction = 0.1;
+    scenario.moving.mean_run_seconds = 1e6;  // no turn within the tick
+    scenario.moving.speed_scale = scale;
+    World world(scenario, map, {Square{{20, 10}, 2}}, replan::Random::stream({7}));
+    world.advance(drive({world.robot()}, 10));
+    return world.moving_displacement_last_tick(0);
+  };
+  const Point unscaled = displacement(1);
+  const Point tripled = displacement(3);
+  // 0.1 x 100 units/s for a 0.05 s tick, then three times that.
+  CHECK(std::hypot(unscaled.x, unscaled.y) == Approx(0.5));
+  CHECK(std::hypot(tripled.x, tripled.y) == Approx(1.5));
+  CHECK(tripled.x == Approx(3 * unscaled.x));
+  CHECK(tripled.y == Approx(3 * unscaled.y));
 }
