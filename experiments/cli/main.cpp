@@ -23,6 +23,7 @@
 #include "experiments/report/paper.h"
 #include "experiments/report/report.h"
 #include "experiments/report/reproduction.h"
+#include "experiments/report/sensitivity_report.h"
 #include "experiments/report/survivability_report.h"
 #include "experiments/runner/experiment.h"
 #include "experiments/runner/experiment_manifest.h"
@@ -196,6 +197,24 @@ void add_figures(CLI::App& app, replan::experiments::FigureOptions& options) {
     const auto list = replan::experiments::write_figures(options);
     std::cerr << "replan: " << list.sweeps.size() + list.box_plots.size() << " figures written to "
               << (options.folder / "figures").string() << '\n';
+  });
+}
+
+void add_sensitivity(CLI::App& app, replan::experiments::SensitivityOptions& options) {
+  CLI::App* sensitivity = app.add_subcommand(
+      "sensitivity", "Where each claim's verdict changes along a sensitivity sweep: DIR/sensitivity/ (gnuplot)");
+  sensitivity->add_option("folder", options.folder, "An output folder of data/experiments/sensitivity.toml's runs")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  const auto data = replan::experiments::data_paths();
+  options.plots = data.plots();
+  options.thesis_reference = data.reference();
+  sensitivity->add_option("--thesis-reference", options.thesis_reference, "Folder of claims.toml")
+      ->capture_default_str();
+  sensitivity->callback([&options] {
+    const auto outcome = replan::experiments::write_sensitivity(options);
+    std::cerr << "replan: " << outcome.sweeps << " sweeps, " << outcome.flips.size() << " changes of verdict, in "
+              << (options.folder / "sensitivity").string() << '\n';
   });
 }
 
@@ -395,6 +414,8 @@ int main(int argc, char** argv) {
   add_report(app, report_options);
   replan::experiments::FigureOptions figure_options;
   add_figures(app, figure_options);
+  replan::experiments::SensitivityOptions sensitivity_options;
+  add_sensitivity(app, sensitivity_options);
   replan::experiments::PaperOptions paper_options;
   add_paper(app, paper_options);
   replan::experiments::ReproduceOptions reproduce_options;

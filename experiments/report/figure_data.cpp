@@ -124,6 +124,14 @@ int planner_style(const std::string& planner, const std::vector<std::string>& or
   return static_cast<int>(thesis_legend.size()) + others;
 }
 
+std::string planner_styles_text(const std::vector<std::string>& planners) {
+  std::string text;
+  for (const std::string& planner : planners) {
+    text += (text.empty() ? "" : " ") + std::to_string(planner_style(planner, planners));
+  }
+  return text;
+}
+
 void write_sweep_data(const Summary& summary, const SweepFamily& sweep, const ThesisReference* thesis,
                       const std::vector<std::string>& planners, const fs::path& file) {
   std::ofstream out(file, std::ios::binary | std::ios::trunc);

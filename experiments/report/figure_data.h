@@ -37,6 +37,8 @@ std::vector<std::string> figure_planner_order(const Summary& summary, const std:
 // The linetype of a planner in experiments/report/plots/style.gp: 1 to 6 for the thesis's
 // planners, in its legend's order, 7 and on for the others.
 int planner_style(const std::string& planner, const std::vector<std::string>& order);
+// Those of every planner, space-separated: the scripts' `styles` variable.
+std::string planner_styles_text(const std::vector<std::string>& planners);
 
 // One block per planner (two blank lines apart, for gnuplot's `index`), headed by a line of
 // column names whose second is the planner's name; a row per count: count, our mean time,

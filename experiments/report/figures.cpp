@@ -19,14 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string styles_text(const std::vector<std::string>& planners) {
-  std::string text;
-  for (const std::string& planner : planners) {
-    text += (text.empty() ? "" : " ") + std::to_string(planner_style(planner, planners));
-  }
-  return text;
-}
-
 }  // namespace
 
 std::string box_plot_name(const std::string& scenario) {
@@ -56,8 +48,9 @@ FigureList write_figures(const FigureOptions& options) {
     write_sweep_data(summary, sweep, reference, planners, figures / data);
     for (const std::string measure : {"times", "success"}) {
       const std::string name = stem + "-" + measure;
-      gnuplot.draw("sweep-" + measure + ".gp",
-                   {{"data", data}, {"output", name}, {"styles", styles_text(planners)}, {"xlabel", sweep.axis_label}});
+      gnuplot.draw(
+          "sweep-" + measure + ".gp",
+          {{"data", data}, {"output", name}, {"styles", planner_styles_text(planners)}, {"xlabel", sweep.axis_label}});
       list.sweeps.push_back(name);
     }
   }
@@ -77,7 +70,7 @@ FigureList write_figures(const FigureOptions& options) {
     gnuplot.draw("time-boxplot.gp", {{"times", times},
                                      {"means", means},
                                      {"output", name},
-                                     {"styles", styles_text(planners)},
+                                     {"styles", planner_styles_text(planners)},
                                      {"title", "time to goal in " + scenario},
                                      {"arrivals", std::to_string(arrivals)}});
     list.box_plots.push_back(name);

@@ -15,6 +15,8 @@
 #include "experiments/report/report_standings.h"
 #include "experiments/report/report_summary.h"
 #include "experiments/report/report_thesis.h"
+#include "experiments/report/sensitivity_report.h"
+#include "experiments/report/sensitivity_writers.h"
 #include "experiments/runner/column_dictionary.h"
 #include "experiments/runner/experiment_runs_file.h"
 
@@ -106,6 +108,11 @@ void write_report(const ReportOptions& options) {
     write_claims(evaluate_claims(read_claims(claims_file), runs), thesis_claims_section(), "claims", options.folder);
   }
   if (with_today_claims) write_claims(today_claims, today_claims_section(), "today-claims", options.folder);
+  if (const std::vector<ClaimAlongSweep> along = sensitivity_claims(runs, options.thesis_reference); !along.empty()) {
+    std::ofstream markdown(options.folder / "summary.md", std::ios::binary | std::ios::app);
+    write_sensitivity_markdown(along, markdown);
+    if (!markdown.flush()) throw std::runtime_error((options.folder / "summary.md").string() + ": cannot be written");
+  }
 
   const fs::path tables = options.folder / "tables";
   fs::create_directories(tables);
