@@ -66,7 +66,8 @@ void write_flips_csv(const std::vector<VerdictFlip>& flips, const std::filesyste
 void write_flips_latex(const std::vector<ClaimAlongSweep>& claims, const std::filesystem::path& file) {
   std::ofstream out(file, std::ios::binary);
   out << "% Written by `replan sensitivity`: where each claim of the thesis changes its verdict.\n"
-         "\\begin{longtable}{@{}llp{0.16\\linewidth}p{0.42\\linewidth}@{}}\n"
+         "\\begingroup\\footnotesize\n"
+         "\\begin{longtable}{@{}p{0.32\\linewidth}p{0.18\\linewidth}p{0.08\\linewidth}p{0.33\\linewidth}@{}}\n"
          "\\caption{The claims' verdicts along each sweep (H holds, P partly, F fails, - no data; lowest value "
          "first), each on the swept settings only, and the values between which a verdict changes.}"
          "\\label{table:flips}\\\\\n"
@@ -80,7 +81,7 @@ void write_flips_latex(const std::vector<ClaimAlongSweep>& claims, const std::fi
         << latex_escape(letters) << "} & " << (changes.empty() ? "none" : latex_escape(joined(changes, "; ")))
         << " \\\\\n";
   }
-  out << "\\bottomrule\n\\end{longtable}\n";
+  out << "\\bottomrule\n\\end{longtable}\n\\endgroup\n";
   check_written(out, file);
 }
 

@@ -20,6 +20,8 @@
 
 #include "experiments/report/claims_reader.h"
 #include "experiments/report/external_program.h"
+#include "experiments/report/paper.h"
+#include "experiments/report/report.h"
 #include "experiments/report/sensitivity_flips.h"
 #include "experiments/report/sensitivity_report.h"
 #include "experiments/report/sensitivity_runs.h"
@@ -283,5 +285,30 @@ TEST_CASE("replan sensitivity writes its tables, flips, markdown and figures", "
   }
   CHECK_THAT(contents(out / "figures" / "figures.tex"),
              Catch::Matchers::Contains("sensitivity/figures/work-per-tick-dynamic-map1.pdf"));
+  fs::remove_all(folder);
+}
+
+TEST_CASE("the paper gets the sensitivity section, its figures and its table, within the text's width",
+          "[sensitivity][paper]") {
+  if (!find_program("gnuplot") || !find_program("pdflatex")) {
+    WARN("gnuplot or pdflatex is not installed: the paper is not built");
+    return;
+  }
+  const fs::path folder = fresh_folder("sensitivity-paper");
+  std::vector<RunRow> rows;
+  for (const RunResult& result : sweep_runs()) rows.push_back(row_of(result));
+  write_runs_file(folder / "runs.csv", rows);
+  test_claims(folder);
+  write_sensitivity({folder, folder, source("experiments/report/plots")});
+  ReportOptions report;
+  report.folder = folder;
+  report.thesis_reference = folder;  // the claims, whose table the paper's text refers to
+  write_report(report);
+  build_paper({folder, source("paper")});
+  const std::string log = contents(folder / "paper/replan.log");
+  CHECK_THAT(log, Catch::Matchers::Contains("sensitivity/flips.tex") &&
+                      Catch::Matchers::Contains("sensitivity/figures/work-per-tick-sweep-moving-map1-50.pdf"));
+  CHECK_THAT(log, !Catch::Matchers::Contains("There were undefined references") &&
+                      !Catch::Matchers::Contains("Overfull \\hbox"));
   fs::remove_all(folder);
 }
