@@ -235,6 +235,9 @@ void add_reproduce(CLI::App& app, replan::experiments::ReproduceOptions& options
   reproduce->add_flag("--modern", options.modern,
                       "Today's planners beside the thesis's six (data/experiments/modern.toml), with each dynamic "
                       "setting's survivability");
+  reproduce->add_flag("--sensitivity", options.sensitivity,
+                      "Also the sensitivity sweep (data/experiments/sensitivity.toml, or quick-sensitivity.toml with "
+                      "--quick) and where each claim's verdict changes along it (DIR/sensitivity/)");
   reproduce->add_option("--out", options.out,
                         "Output folder (default: results/quick or results/full; with --modern, results/modern-quick "
                         "or results/modern)");

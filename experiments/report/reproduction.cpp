@@ -7,6 +7,7 @@
 #include "experiments/report/figures.h"
 #include "experiments/report/paper.h"
 #include "experiments/report/report.h"
+#include "experiments/report/sensitivity_report.h"
 #include "experiments/report/survivability_report.h"
 #include "experiments/runner/experiment.h"
 #include "experiments/runner/experiment_file.h"
@@ -32,15 +33,24 @@ std::vector<fs::path> scenario_files(const std::vector<fs::path>& experiments) {
   return files;
 }
 
-}  // namespace
-
-std::vector<fs::path> reproduction_files(const ReproduceOptions& options) {
+// The experiments of the chosen reproduction, before the sensitivity sweep.
+std::vector<fs::path> main_files(const ReproduceOptions& options) {
   if (!options.experiments.empty()) return options.experiments;
   const fs::path& folder = options.experiment_folder;
   if (options.modern) return {folder / (options.quick ? "quick-modern.toml" : "modern.toml")};
   if (options.quick) return {folder / "quick.toml", folder / "quick-sweep.toml"};
   return {folder / "thesis-dynamic.toml", folder / "thesis-partial.toml", folder / "thesis-unknown.toml",
           folder / "thesis-sweep.toml"};
+}
+
+}  // namespace
+
+std::vector<fs::path> reproduction_files(const ReproduceOptions& options) {
+  std::vector<fs::path> files = main_files(options);
+  if (options.sensitivity) {
+    files.push_back(options.experiment_folder / (options.quick ? "quick-sensitivity.toml" : "sensitivity.toml"));
+  }
+  return files;
 }
 
 fs::path reproduction_folder(const ReproduceOptions& options) {
@@ -81,6 +91,8 @@ void reproduce(const ReproduceOptions& options, std::ostream& out, std::ostream&
     write_survivability(survivability, log);
   }
 
+  if (options.sensitivity) write_sensitivity({folder, options.thesis_reference, options.plots});
+
   const fs::path pdf = build_paper({folder, options.paper});
 
   out << "runs        " << (folder / "runs.csv").string() << " (" << outcome.planned << " runs: " << outcome.skipped
@@ -92,6 +104,7 @@ void reproduce(const ReproduceOptions& options, std::ostream& out, std::ostream&
       << "figures     " << (folder / "figures").string() << "/: " << drawn.sweeps.size() << " sweep figures, "
       << drawn.box_plots.size() << " box plots (.svg and .pdf)\n"
       << (options.modern ? "survivability " + (folder / "survivability.md").string() + "\n" : std::string())
+      << (options.sensitivity ? "sensitivity " + (folder / "sensitivity").string() + "/\n" : std::string())
       << "paper       " << pdf.string() << '\n'
       << "wall time   " << elapsed_since(start) << '\n';
 }

@@ -7,7 +7,9 @@
 //          (default folder results/full)
 // and with `modern` today's planners beside the thesis's (quick-modern.toml or modern.toml,
 // folder results/modern-quick or results/modern), with the survivability of every scenario
-// that has moving obstacles (survivability_report.h).
+// that has moving obstacles (survivability_report.h); with `sensitivity` also
+// quick-sensitivity.toml or sensitivity.toml into the same folder, and its flips
+// (sensitivity_report.h).
 #pragma once
 
 #include <cstddef>
@@ -24,6 +26,7 @@ namespace replan::experiments {
 struct ReproduceOptions {
   bool quick = false;
   bool modern = false;
+  bool sensitivity = false;                  // also (quick-)sensitivity.toml and `replan sensitivity`'s results
   std::optional<std::filesystem::path> out;  // default: results/quick or results/full
   std::size_t jobs = 0;                      // 0: one per hardware thread
   // Other experiment files instead of the thesis's (a researcher's own, or a test's).

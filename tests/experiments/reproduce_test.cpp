@@ -57,6 +57,23 @@ TEST_CASE("the quick and the full reproduction run the bundled experiment files"
   CHECK(replan::experiments::reproduction_folder(options) == fs::path("elsewhere"));
 }
 
+TEST_CASE("--sensitivity adds the sensitivity sweep's experiment file, quick or full", "[reproduce]") {
+  ReproduceOptions options = bundled_options();
+  options.sensitivity = true;
+  options.quick = true;
+  const auto quick = replan::experiments::reproduction_files(options);
+  REQUIRE(quick.size() == 3);
+  CHECK(quick.back().filename() == "quick-sensitivity.toml");
+  // Budget 4 values, robot and obstacle speed 3 each, at 30 and 50 obstacles; sensor range 3
+  // values in two settings: 26 scenarios, six planners, 2 runs.
+  CHECK(total_runs({quick.back()}) == 26 * 6 * 2);
+  options.quick = false;
+  const auto full = replan::experiments::reproduction_files(options);
+  REQUIRE(full.size() == 5);
+  // Budget 8 values, robot and obstacle speed 5 each, at 30 and 50; sensor range 5 in two.
+  CHECK(total_runs({full.back()}) == 46 * 6 * 50);
+}
+
 // The whole pipeline on the runner's tiny experiment: twelve runs of a few milliseconds.
 TEST_CASE("replan reproduce runs the experiments, then the report, figures and paper", "[reproduce]") {
   if (!replan::experiments::find_program("gnuplot") || !replan::experiments::find_program("pdflatex")) {
