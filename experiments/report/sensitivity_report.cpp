@@ -51,6 +51,13 @@ SensitivityOutcome write_sensitivity(const SensitivityOptions& options) {
     write_sensitivity_markdown(claims, markdown);
     if (!markdown.flush()) throw std::runtime_error((out / "sensitivity.md").string() + ": cannot be written");
   }
+  write_column_dictionary(
+      out, {{"sensitivity.csv", "One row per (key, value, setting, planner), written by `replan sensitivity`.",
+             &sensitivity_file_dictionary()},
+            {"verdicts.csv", "One row per (claim, key, value): the claim decided on that value's runs alone.",
+             &verdicts_file_dictionary()},
+            {"flips.csv", "One row per change of a claim's verdict between neighbouring values of a key.",
+             &flips_file_dictionary()}});
   write_sensitivity_figures(rows, options.plots, out / "figures");
   return outcome;
 }

@@ -6,6 +6,7 @@
 //   flips.csv          the neighbouring values between which a verdict changes
 //   flips.tex          the paper's table of them
 //   sensitivity.md     the same as a section of markdown (also appended to summary.md by `replan report`)
+//   COLUMNS.md         the three CSV files' columns
 //   figures/           one figure per key and setting (gnuplot), and figures.tex setting them
 #pragma once
 

@@ -10,6 +10,7 @@
 
 #include "experiments/report/sensitivity_runs.h"
 #include "experiments/report/statistics.h"
+#include "experiments/runner/column_dictionary.h"
 
 namespace replan::experiments {
 
@@ -29,6 +30,9 @@ struct SensitivityRow {
 // By key, value, setting, planner.
 // The statistics are report_summary.h's, so they agree with summary.csv's.
 std::vector<SensitivityRow> sensitivity_rows(const std::vector<SensitivitySweep>& sweeps);
+
+// sensitivity.csv's columns, in order, for COLUMNS.md.
+const std::vector<ColumnEntry>& sensitivity_file_dictionary();
 
 void write_sensitivity_csv(const std::vector<SensitivityRow>& rows, const std::filesystem::path& file);
 

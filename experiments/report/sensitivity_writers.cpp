@@ -40,11 +40,40 @@ void check_written(std::ofstream& out, const std::filesystem::path& file) {
   if (!out.flush()) throw std::runtime_error(file.string() + ": cannot be written");
 }
 
+std::string header(const std::vector<ColumnEntry>& columns) {
+  std::vector<std::string> names;
+  for (const ColumnEntry& column : columns) names.push_back(column.name);
+  return csv_line(names);
+}
+
 }  // namespace
+
+const std::vector<ColumnEntry>& verdicts_file_dictionary() {
+  static const std::vector<ColumnEntry> columns{
+      {"claim", "", "the claim's id in claims.toml"},
+      {"key", "", "the scenario key the sweep varies"},
+      {"value", "the key's", "its value"},
+      {"settings", "", "the claim's settings that the sweep has, space-separated: those it is decided on"},
+      {"verdict", "", "HOLDS, PARTLY, FAILS or NO DATA, on this value's runs alone"},
+  };
+  return columns;
+}
+
+const std::vector<ColumnEntry>& flips_file_dictionary() {
+  static const std::vector<ColumnEntry> columns{
+      {"claim", "", "the claim's id in claims.toml"},
+      {"key", "", "the scenario key the sweep varies"},
+      {"below", "the key's", "the value before the change (values without data are passed over)"},
+      {"above", "the key's", "the next value with data, where the verdict differs"},
+      {"from", "", "the verdict at below"},
+      {"to", "", "the verdict at above"},
+  };
+  return columns;
+}
 
 void write_verdicts_csv(const std::vector<ClaimAlongSweep>& claims, const std::filesystem::path& file) {
   std::ofstream out(file, std::ios::binary);
-  out << csv_line({"claim", "key", "value", "settings", "verdict"});
+  out << header(verdicts_file_dictionary());
   for (const ClaimAlongSweep& claim : claims) {
     for (std::size_t i = 0; i < claim.verdicts.size(); ++i) {
       out << csv_line({claim.claim.id, claim.key, claim.value_texts[i], joined(claim.claim.settings, " "),
@@ -56,7 +85,7 @@ void write_verdicts_csv(const std::vector<ClaimAlongSweep>& claims, const std::f
 
 void write_flips_csv(const std::vector<VerdictFlip>& flips, const std::filesystem::path& file) {
   std::ofstream out(file, std::ios::binary);
-  out << csv_line({"claim", "key", "below", "above", "from", "to"});
+  out << header(flips_file_dictionary());
   for (const VerdictFlip& flip : flips) {
     out << csv_line({flip.claim, flip.key, flip.below, flip.above, verdict_name(flip.from), verdict_name(flip.to)});
   }

@@ -8,8 +8,13 @@
 #include <vector>
 
 #include "experiments/report/sensitivity_flips.h"
+#include "experiments/runner/column_dictionary.h"
 
 namespace replan::experiments {
+
+// verdicts.csv's and flips.csv's columns, in order, for COLUMNS.md.
+const std::vector<ColumnEntry>& verdicts_file_dictionary();
+const std::vector<ColumnEntry>& flips_file_dictionary();
 
 void write_verdicts_csv(const std::vector<ClaimAlongSweep>& claims, const std::filesystem::path& file);
 void write_flips_csv(const std::vector<VerdictFlip>& flips, const std::filesystem::path& file);

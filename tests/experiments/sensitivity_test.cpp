@@ -283,6 +283,7 @@ TEST_CASE("replan sensitivity writes its tables, flips, markdown and figures", "
     CHECK(fs::file_size(out / "figures" / ("work-per-tick-" + setting + ".pdf")) > 0);
     CHECK(fs::file_size(out / "figures" / ("work-per-tick-" + setting + ".svg")) > 0);
   }
+  CHECK_THAT(contents(out / "COLUMNS.md"), Catch::Matchers::Contains("## flips.csv"));
   CHECK_THAT(contents(out / "figures" / "figures.tex"),
              Catch::Matchers::Contains("sensitivity/figures/work-per-tick-dynamic-map1.pdf"));
   fs::remove_all(folder);
