@@ -53,6 +53,20 @@ bool spans_orders(const std::vector<SensitivityRow>& rows, const std::string& ke
   return low > 0 && high >= 100 * low;
 }
 
+// The planners of one figure, in the figures' order (figure_data.h), so each keeps its colour.
+std::vector<std::string> panel_planners(const std::vector<SensitivityRow>& rows, const std::string& key,
+                                        const std::string& setting) {
+  Summary cells;
+  for (const SensitivityRow& row : rows) {
+    if (row.key != key || row.setting != setting) continue;
+    PlannerSummary cell;
+    cell.scenario = row.setting;
+    cell.planner = row.planner;
+    cells.planners.push_back(std::move(cell));
+  }
+  return figure_planner_order(cells, {setting});
+}
+
 }  // namespace
 
 void write_sensitivity_data(const std::vector<SensitivityRow>& rows, const std::string& key, const std::string& setting,
@@ -80,21 +94,16 @@ std::vector<std::string> write_sensitivity_figures(const std::vector<Sensitivity
   fs::create_directories(figures / "data");
   GnuplotRunner gnuplot(plots, figures);
   std::vector<std::pair<std::string, std::string>> panels;  // (key, setting), in the rows' order
-  Summary cells;
   for (const SensitivityRow& row : rows) {
     if (std::ranges::find(panels, std::pair{row.key, row.setting}) == panels.end()) {
       panels.emplace_back(row.key, row.setting);
     }
-    PlannerSummary cell;
-    cell.scenario = row.setting;
-    cell.planner = row.planner;
-    cells.planners.push_back(std::move(cell));
   }
   std::vector<std::string> names;
   std::ofstream tex(figures / "figures.tex", std::ios::binary);
   tex << "% Written by `replan sensitivity`: one figure per swept key and setting.\n";
   for (const auto& [key, setting] : panels) {
-    const std::vector<std::string> planners = figure_planner_order(cells, {setting});
+    const std::vector<std::string> planners = panel_planners(rows, key, setting);
     const std::string name = figure_name(key, setting);
     const std::string data = "data/" + name + ".dat";
     write_sensitivity_data(rows, key, setting, planners, figures / data);
