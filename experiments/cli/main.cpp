@@ -23,6 +23,7 @@
 #include "experiments/report/paper.h"
 #include "experiments/report/report.h"
 #include "experiments/report/reproduction.h"
+#include "experiments/report/sensitivity_report.h"
 #include "experiments/report/survivability_report.h"
 #include "experiments/runner/experiment.h"
 #include "experiments/runner/experiment_manifest.h"
@@ -199,6 +200,24 @@ void add_figures(CLI::App& app, replan::experiments::FigureOptions& options) {
   });
 }
 
+void add_sensitivity(CLI::App& app, replan::experiments::SensitivityOptions& options) {
+  CLI::App* sensitivity = app.add_subcommand(
+      "sensitivity", "Where each claim's verdict changes along a sensitivity sweep: DIR/sensitivity/ (gnuplot)");
+  sensitivity->add_option("folder", options.folder, "An output folder of data/experiments/sensitivity.toml's runs")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  const auto data = replan::experiments::data_paths();
+  options.plots = data.plots();
+  options.thesis_reference = data.reference();
+  sensitivity->add_option("--thesis-reference", options.thesis_reference, "Folder of claims.toml")
+      ->capture_default_str();
+  sensitivity->callback([&options] {
+    const auto outcome = replan::experiments::write_sensitivity(options);
+    std::cerr << "replan: " << outcome.sweeps << " sweeps, " << outcome.flips.size() << " changes of verdict, in "
+              << (options.folder / "sensitivity").string() << '\n';
+  });
+}
+
 void add_paper(CLI::App& app, replan::experiments::PaperOptions& options) {
   CLI::App* paper =
       app.add_subcommand("paper", "Set the paper around a report folder's tables and figures: DIR/paper.pdf");
@@ -216,6 +235,9 @@ void add_reproduce(CLI::App& app, replan::experiments::ReproduceOptions& options
   reproduce->add_flag("--modern", options.modern,
                       "Today's planners beside the thesis's six (data/experiments/modern.toml), with each dynamic "
                       "setting's survivability");
+  reproduce->add_flag("--sensitivity", options.sensitivity,
+                      "Also the sensitivity sweep (data/experiments/sensitivity.toml, or quick-sensitivity.toml with "
+                      "--quick) and where each claim's verdict changes along it (DIR/sensitivity/)");
   reproduce->add_option("--out", options.out,
                         "Output folder (default: results/quick or results/full; with --modern, results/modern-quick "
                         "or results/modern)");
@@ -395,6 +417,8 @@ int main(int argc, char** argv) {
   add_report(app, report_options);
   replan::experiments::FigureOptions figure_options;
   add_figures(app, figure_options);
+  replan::experiments::SensitivityOptions sensitivity_options;
+  add_sensitivity(app, sensitivity_options);
   replan::experiments::PaperOptions paper_options;
   add_paper(app, paper_options);
   replan::experiments::ReproduceOptions reproduce_options;
