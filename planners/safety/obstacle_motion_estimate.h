@@ -1,9 +1,11 @@
 // What the robot can tell of the moving obstacles' motion: their footprints as it senses
-// them each tick (the known checker's moving set), and velocities by finite differences
-// of two consecutive sightings. The true motion is never read.
+// them each tick (the known checker's moving set), velocities by finite differences of two
+// consecutive sightings, and speeds as the longest of those displacements (the thesis's
+// obstacles keep their speed and only turn, section 4.1.1). The true motion is never read.
 #pragma once
 
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "geometry/collision/moving_obstacle_set.h"
@@ -15,6 +17,8 @@ struct SensedObstacle {
   geometry::ObstacleId id = 0;
   geometry::Box box;           // as the known checker holds it: inflated by the robot's half-size
   geometry::Point per_tick{};  // estimated displacement over one tick
+  // The longest displacement over one tick sensed so far; none until seen moving.
+  std::optional<double> speed_per_tick;
 };
 
 class ObstacleMotionEstimate {
@@ -29,6 +33,7 @@ class ObstacleMotionEstimate {
  private:
   std::vector<SensedObstacle> obstacles_;
   std::map<geometry::ObstacleId, geometry::Box> previous_;
+  std::map<geometry::ObstacleId, double> speeds_;
   double previous_time_ = 0;
   double tick_ = 0;  // 0 until two sightings
 };

@@ -34,4 +34,13 @@ std::optional<double> earliest_predicted_contact(const TimedPolyline& robot,
                                                  const std::vector<SensedObstacle>& obstacles, double horizon_ticks,
                                                  double margin);
 
+// The earliest tick fraction at which `robot` (its motion over the coming tick, times in
+// tick fractions) touches the region an obstacle of `obstacles` may reach in the tick
+// whichever way it heads: at tick fraction t its box grown on every side by t times its
+// speed per tick (`unseen_speed` for one not yet seen moving) plus `margin` (a square
+// containing the disc of its reach, and some). nullopt when it touches none in the tick.
+std::optional<double> earliest_reachable_contact(const TimedPolyline& robot,
+                                                 const std::vector<SensedObstacle>& obstacles, double unseen_speed,
+                                                 double margin);
+
 }  // namespace replan::planners

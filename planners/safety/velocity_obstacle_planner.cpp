@@ -17,8 +17,10 @@ const ParameterTable<VelocityObstacleParameters>& velocity_obstacle_table() {
   static const Table table({
       Table::integer(
           "vo_horizon_ticks", 1, 200, [](auto& p) -> auto& { return p.horizon_ticks; },
-          "ticks over which the obstacles are predicted at constant velocity; 20 (1 s at the thesis's "
-          "50 ms tick) is the obstacles' mean straight run, beyond which the prediction is mostly wrong"),
+          "ticks over which the obstacles are predicted at constant velocity; 10 (0.5 s at the thesis's "
+          "50 ms tick), half the obstacles' mean straight run: with the coming tick judged by what the "
+          "obstacles may reach, over 100 runs each of dynamic maps 1 and 2 and of 50 obstacles, 20 took "
+          "2-4 % longer to the goal with no fewer contacts, and 6, 8, 12 or 15 were no better"),
       Table::integer(
           "vo_headings", 0, 64, [](auto& p) -> auto& { return p.headings; },
           "straight steps off the path, in as many headings evenly around the circle starting along the "
@@ -29,9 +31,15 @@ const ParameterTable<VelocityObstacleParameters>& velocity_obstacle_table() {
           "candidate); 3 lets the robot slow for a crossing obstacle without many candidates"),
       Table::number(
           "vo_margin", 0, 20, [](auto& p) -> auto& { return p.margin; },
-          "distance by which each predicted obstacle is grown on every side, covering a change of course "
-          "within the prediction; 1 is a quarter of the 4.1 an obstacle at 55 % of the robot's speed "
-          "travels in a tick"),
+          "distance by which each predicted obstacle is grown on every side, and by which what it may "
+          "reach grows in a tick beyond its speed, covering rounding and a course slightly off the "
+          "prediction; 0.5, an eighth of the 4.1 an obstacle at 55 % of the robot's speed travels in a "
+          "tick: over the runs above 1 took up to 3 % longer to the goal with no fewer contacts"),
+      Table::number(
+          "vo_unseen_speed", 0, 10, [](auto& p) -> auto& { return p.unseen_speed; },
+          "how fast, as a fraction of the robot's speed, an obstacle not yet seen moving may come in the "
+          "coming tick (one seen moving keeps its sensed speed): the environment's top obstacle speed, "
+          "known beforehand as the robot's own is; 0.55, the thesis's (section 4.1.1)"),
   });
   return table;
 }
@@ -112,45 +120,74 @@ std::vector<geometry::Point> VelocityObstaclePlanner::advance_robot(double dista
   const std::vector<geometry::Point> followed = route();
   const double ticks = parameters_.horizon_ticks;
   const std::vector<SensedObstacle>& obstacles = estimate_.obstacles();
-  const auto contact = [&](const TimedPolyline& motion) {
-    return earliest_predicted_contact(motion, obstacles, ticks, parameters_.margin);
+  const double unseen_speed = parameters_.unseen_speed * distance;
+  // A candidate's contacts: over the coming tick with what the obstacles may reach (`tick`,
+  // the robot driving its step at full speed and then standing, as it will), and over the
+  // horizon with their constant-velocity prediction (the candidate kept up at its speed).
+  struct Contacts {
+    std::optional<double> tick;
+    std::optional<double> horizon;
+    bool any() const { return tick || horizon; }
+  };
+  const auto assess = [&](const TimedPolyline& this_tick, const TimedPolyline& over_horizon) {
+    return Contacts{earliest_reachable_contact(this_tick, obstacles, unseen_speed, parameters_.margin),
+                    earliest_predicted_contact(over_horizon, obstacles, ticks, parameters_.margin)};
+  };
+  const auto along_route = [&](double per_tick) {
+    TimedPolyline this_tick = along(followed, per_tick, 1);
+    if (per_tick > 0) {
+      for (double& time : this_tick.times) time *= per_tick / distance;
+    }
+    return assess(this_tick, along(followed, per_tick, ticks));
   };
   // The wrapped planner's own step, when admissible, is the one it would take bare.
-  if (!contact(along(followed, distance, ticks))) return drive_route(distance);
+  if (!along_route(distance).any()) return drive_route(distance);
 
   const geometry::Point preferred = point_along(followed, distance);
   const geometry::Point ahead = preferred != robot_ ? preferred : followed.size() > 1 ? followed[1] : robot_;
   const double base = ahead != robot_ ? std::atan2(ahead.y - robot_.y, ahead.x - robot_.x) : 0;
   struct Scored {
     Candidate candidate;
-    std::optional<double> contact;
+    Contacts contacts;
     double cost;
   };
   std::vector<Scored> scored;
   const auto end_of_step = [&](const Candidate& c) {
     return geometry::Point{robot_.x + c.distance * c.heading.x, robot_.y + c.distance * c.heading.y};
   };
-  const auto score = [&](const Candidate& candidate, const TimedPolyline& motion, geometry::Point stop) {
-    scored.push_back({candidate, contact(motion), geometry::distance(stop, preferred)});
-  };
   for (int k = parameters_.speeds; k >= 0; --k) {  // along the route, slower, then waiting
     const double per_tick = distance * k / parameters_.speeds;
-    score({true, {}, per_tick}, along(followed, per_tick, ticks), point_along(followed, per_tick));
+    scored.push_back(
+        {{true, {}, per_tick}, along_route(per_tick), geometry::distance(point_along(followed, per_tick), preferred)});
   }
   for (int j = 0; j < parameters_.headings; ++j) {
     const double angle = base + 2 * std::numbers::pi * j / parameters_.headings;
     const geometry::Point heading{std::cos(angle), std::sin(angle)};
+    // Kept up over the horizon, a heading ends at the first known static obstacle on it,
+    // where the robot would stand: a step into a dead end is judged by what comes there.
+    const double longest = distance * ticks;
+    const geometry::Point farthest{robot_.x + longest * heading.x, robot_.y + longest * heading.y};
+    const auto wall = known_->first_contact(geometry::Segment{robot_, farthest}, geometry::ObstacleScope::static_only);
+    const double open = wall ? wall->parameter * longest : longest;
     for (int k = parameters_.speeds; k >= 1; --k) {
       const double per_tick = distance * k / parameters_.speeds;
+      if (per_tick >= open) continue;
       const Candidate step{false, heading, per_tick};
-      const geometry::Point at_horizon{robot_.x + per_tick * ticks * heading.x,
-                                       robot_.y + per_tick * ticks * heading.y};
-      score(step, {{robot_, at_horizon}, {0, 1}}, end_of_step(step));
+      const geometry::Point stop = end_of_step(step);
+      const double driven = std::min(open, per_tick * ticks);
+      const geometry::Point at_horizon{robot_.x + driven * heading.x, robot_.y + driven * heading.y};
+      scored.push_back(
+          {step,
+           assess({{robot_, stop}, {0, per_tick / distance}}, {{robot_, at_horizon}, {0, driven / (per_tick * ticks)}}),
+           geometry::distance(stop, preferred)});
     }
   }
-  // Admissible first, nearest the path's step; else the latest first contact.
+  // Clear of what the obstacles may reach in the tick first, then admissible over the
+  // horizon, nearest the path's step; failing either, the latest first contact.
   const auto rank = [](const Scored& s) {
-    return std::tuple(s.contact.has_value(), s.contact ? -*s.contact : 0, s.cost);
+    const Contacts& c = s.contacts;
+    return std::tuple(c.tick.has_value(), c.tick ? -*c.tick : 0, c.horizon.has_value(), c.horizon ? -*c.horizon : 0,
+                      s.cost);
   };
   std::stable_sort(scored.begin(), scored.end(), [&](const Scored& a, const Scored& b) { return rank(a) < rank(b); });
   // Waiting follows the route, so some candidate is always taken.

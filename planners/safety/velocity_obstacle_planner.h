@@ -5,10 +5,13 @@
 // velocities from what the robot senses (obstacle_motion_estimate.h), predicts them at
 // constant velocity over a horizon, and chooses the robot's step among candidates: along
 // the wrapped planner's path at a few speeds, waiting, or a straight step in one of a few
-// headings (backing off included). A candidate is admissible when it touches no predicted
-// obstacle within the horizon (predicted_contact.h); of those the layer takes the one
-// ending nearest where the full step along the path would, and when none is admissible the
-// one whose first predicted contact comes latest.
+// headings (backing off included). A candidate is admissible when, over the coming tick,
+// it keeps clear of everything each obstacle may reach whichever way it turns (its sensed
+// speed, or the environment's top speed before it is seen moving), and touches no
+// obstacle predicted at constant velocity within the horizon (predicted_contact.h); of
+// those the layer takes the one ending nearest where the full step along the path would,
+// and when none is admissible the one whose first contact comes latest, clear in the
+// coming tick first.
 //
 // Departures from Fiorini & Shiller:
 // - No velocity-space cone: the robot and obstacles are squares and a path-following
@@ -16,6 +19,13 @@
 //   test against the predicted motion, with a margin for a change of course.
 // - The obstacles do not cooperate, so there is no reciprocal form (no RVO/ORCA); velocities
 //   are estimated by finite differences of sightings, never read from the true motion.
+// - Fiorini & Shiller trust the obstacles' velocities; ours turn at random (one tick's
+//   prediction is wrong after a turn) and are first sensed with no velocity at all, so the
+//   coming tick is judged by the obstacles' reachable regions instead (a guarantee for the
+//   tick under the thesis's motion model), and the horizon by the prediction.
+// - A straight candidate is kept up over the horizon only as far as the first known static
+//   obstacle on its heading, where the robot would stand: a step into a dead end is judged
+//   by what comes there.
 // - The choice among admissible candidates is the one ending nearest the path's step
 //   (their "avoidance maneuver" towards the goal velocity), over a finite set of speeds and
 //   headings rather than the reachable-velocity polygon.
@@ -25,9 +35,10 @@
 //   retraced, shortened to a line when that is free. The wrapped planner is told the robot
 //   stands at the anchor, so its path stays its own, and the robot drives the way back
 //   before the path again.
-// - Static obstacles: a heading step is checked against the known static world (one
-//   counted check, for the chosen candidate only); the way back retraces checked steps,
-//   and the path itself is the wrapped planner's own.
+// - Static obstacles: each heading is looked along for its first known static obstacle
+//   over the horizon (one counted check a heading, on the ticks the layer steps in) and
+//   the chosen step is checked against the known static world (one more); the way back
+//   retraces checked steps, and the path itself is the wrapped planner's own.
 #pragma once
 
 #include <memory>
@@ -43,10 +54,11 @@ namespace replan::planners {
 inline constexpr std::string_view velocity_obstacle_suffix = "+vo";
 
 struct VelocityObstacleParameters {
-  int horizon_ticks = 20;
+  int horizon_ticks = 10;
   int headings = 16;
   int speeds = 3;
-  double margin = 1;
+  double margin = 0.5;
+  double unseen_speed = 0.55;
 };
 
 class VelocityObstaclePlanner final : public Planner {

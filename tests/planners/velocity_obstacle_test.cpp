@@ -7,6 +7,7 @@
 #include "experiments/scenario/scenario_error.h"
 #include "planners/catalogue/make_planner.h"
 #include "planners/catalogue/planner_catalogue.h"
+#include "planners/safety/predicted_contact.h"
 #include "support/swept_oracle.h"
 #include "support/test_files.h"
 
@@ -71,6 +72,15 @@ Encounter bare_and_wrapped(const std::string& name, bool wrapped, Point obstacle
   return encounter(*planner, obstacle_start, per_tick);
 }
 
+// The encounter touches the obstacle bare and not behind the layer, which reaches the goal.
+void check_layer_avoids(const std::string& name, Point obstacle_start, Point per_tick) {
+  const Encounter bare = bare_and_wrapped(name, false, obstacle_start, per_tick);
+  REQUIRE(bare.touched);
+  const Encounter wrapped = bare_and_wrapped(name, true, obstacle_start, per_tick);
+  CHECK_FALSE(wrapped.touched);
+  CHECK(wrapped.reached_goal);
+}
+
 }  // namespace
 
 TEST_CASE("the velocity-obstacle layer avoids a head-on obstacle the bare planner touches", "[vo]") {
@@ -78,11 +88,7 @@ TEST_CASE("the velocity-obstacle layer avoids a head-on obstacle the bare planne
   // repairs its path around where the obstacle is, and the obstacle comes on into it.
   constexpr Point from{250, 100};
   constexpr Point per_tick{-4, 0};
-  const Encounter bare = bare_and_wrapped("multistage", false, from, per_tick);
-  REQUIRE(bare.touched);
-  const Encounter wrapped = bare_and_wrapped("multistage", true, from, per_tick);
-  CHECK_FALSE(wrapped.touched);
-  CHECK(wrapped.reached_goal);
+  check_layer_avoids("multistage", from, per_tick);
 }
 
 TEST_CASE("the velocity-obstacle layer avoids a crossing obstacle the bare planner touches", "[vo]") {
@@ -93,21 +99,51 @@ TEST_CASE("the velocity-obstacle layer avoids a crossing obstacle the bare plann
   constexpr Point per_tick{0, 4};
   for (const std::string name : {"multistage", "rrt-connect"}) {
     INFO(name);
-    const Encounter bare = bare_and_wrapped(name, false, from, per_tick);
-    REQUIRE(bare.touched);
-    const Encounter wrapped = bare_and_wrapped(name, true, from, per_tick);
-    CHECK_FALSE(wrapped.touched);
-    CHECK(wrapped.reached_goal);
+    check_layer_avoids(name, from, per_tick);
   }
+}
+
+TEST_CASE("the velocity-obstacle layer escapes an obstacle beside the start it has not yet seen move", "[vo]") {
+  // One unit from the robot's square at the start, coming straight at it across its line
+  // at 53 % of the robot's speed: over the first tick the robot has one sighting, so no velocity, and a
+  // layer that takes the obstacle as standing lets the planner's step along the line run
+  // into it (a quarter of the tick in, the robot then 1.9 along). What it may reach in the
+  // tick, at the environment's top speed, leaves the robot a step away from it.
+  constexpr Point from{50, 111};
+  constexpr Point per_tick{0, -4};
+  check_layer_avoids("multistage", from, per_tick);
+}
+
+TEST_CASE("what an obstacle may reach in a tick grows at its speed from where it was sensed", "[vo]") {
+  // Config-space box [0, 10] x [0, 10] (the obstacle's footprint inflated by the robot's
+  // half-size), sensed moving at 4 a tick; the robot is a point.
+  SensedObstacle obstacle{obstacle_id, {{0, 0}, {10, 10}}, {4, 0}, 4};
+  const std::vector<SensedObstacle> obstacles{obstacle};
+  // Standing 2 to the right of it: reached when 4 t = 2, at half the tick.
+  const TimedPolyline standing{{{12, 5}}, {0}};
+  CHECK(earliest_reachable_contact(standing, obstacles, 0, 0).value_or(-1) == Approx(0.5));
+  // With a margin of 1 the region grows at 5 a tick: reached at 2 / 5.
+  CHECK(earliest_reachable_contact(standing, obstacles, 0, 1).value_or(-1) == Approx(0.4));
+  // Driving away at 7.5 a tick, faster than the region grows: never reached.
+  const TimedPolyline fleeing{{{12, 5}, {19.5, 5}}, {0, 1}};
+  CHECK_FALSE(earliest_reachable_contact(fleeing, obstacles, 0, 0));
+  // Driving across its corner: from (16, 16) to (16, -4) over the tick, x gap 6 closing at
+  // 4 (reached from t = 1.5, past the tick): clear; from (13, 16) the x gap 3 closes at
+  // t = 0.75, and y = 16 - 20 t lies within [-4 t, 10 + 4 t] from t = 0.25 on: at 0.75.
+  CHECK_FALSE(earliest_reachable_contact({{{16, 16}, {16, -4}}, {0, 1}}, obstacles, 0, 0));
+  CHECK(earliest_reachable_contact({{{13, 16}, {13, -4}}, {0, 1}}, obstacles, 0, 0).value_or(-1) == Approx(0.75));
+  // Not yet seen moving: it grows at the unseen speed given, 8 here, so 2 / 8.
+  obstacle.speed_per_tick.reset();
+  CHECK(earliest_reachable_contact(standing, {obstacle}, 8, 0).value_or(-1) == Approx(0.25));
 }
 
 TEST_CASE("NAME+vo is found for any planner, with the layer's parameters after NAME's", "[vo]") {
   const PlannerDescription& bare = planner_named("drrt-noadv");
   const PlannerDescription& wrapped = planner_named("drrt-noadv+vo");
   CHECK(wrapped.name == "drrt-noadv+vo");
-  REQUIRE(wrapped.parameters.size() == bare.parameters.size() + 4);
+  REQUIRE(wrapped.parameters.size() == bare.parameters.size() + 5);
   for (std::size_t i = 0; i < bare.parameters.size(); ++i) CHECK(wrapped.parameters[i].name == bare.parameters[i].name);
-  CHECK(wrapped.parameters.back().name == "vo_margin");
+  CHECK(wrapped.parameters.back().name == "vo_unseen_speed");
   CHECK(&planner_named("drrt-noadv+vo") == &wrapped);
   CHECK(find_planner("no-such-planner+vo") == nullptr);
   LookupCounter lookups;
@@ -135,7 +171,7 @@ TEST_CASE("a scenario sets a wrapped planner's parameters and the layer's under 
   const ParameterValues values = replan::experiments::resolve_planner_parameters(scenario, wrapped);
   CHECK(values.at("vicinity") == 3);
   CHECK(values.at("vo_margin") == 2.5);
-  CHECK(values.at("vo_horizon_ticks") == 20);
+  CHECK(values.at("vo_horizon_ticks") == 10);
   scenario.planner_parameters["multistage+vo"] = {{"vo_margni", {2.5, 7}}};
   CHECK_THROWS_WITH(replan::experiments::resolve_planner_parameters(scenario, wrapped),
                     Catch::Contains("s.toml:7") && Catch::Contains("did you mean 'vo_margin'?"));
