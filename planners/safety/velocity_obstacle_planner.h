@@ -21,8 +21,9 @@
 //   are estimated by finite differences of sightings, never read from the true motion.
 // - Fiorini & Shiller trust the obstacles' velocities; ours turn at random (one tick's
 //   prediction is wrong after a turn) and are first sensed with no velocity at all, so the
-//   coming tick is judged by the obstacles' reachable regions instead (a guarantee for the
-//   tick under the thesis's motion model), and the horizon by the prediction.
+//   coming tick is judged by the obstacles' reachable regions instead (clear for the tick
+//   whichever way an obstacle turns, if it keeps the speed sensed and the wrapped planner
+//   drives its path), and the horizon by the prediction.
 // - A straight candidate is kept up over the horizon only as far as the first known static
 //   obstacle on its heading, where the robot would stand: a step into a dead end is judged
 //   by what comes there.
