@@ -146,7 +146,8 @@ void StaticKdTree::within_in(std::size_t node, std::size_t begin, std::size_t en
   }
 }
 
-void LogarithmicNearest::insert(std::size_t id, Point point) {
+// Gives `id` a handle; throws, changing nothing, if `id` already has one.
+std::size_t LogarithmicNearest::new_handle(std::size_t id) {
   const bool reuse_handle = !free_handles_.empty();
   const std::size_t handle = reuse_handle ? free_handles_.back() : location_by_handle_.size();
   if (!handle_by_id_.try_emplace(id, handle).second) {
@@ -157,8 +158,46 @@ void LogarithmicNearest::insert(std::size_t id, Point point) {
   } else {
     location_by_handle_.emplace_back();
   }
-  append_to_buffer({point, id, handle});
+  return handle;
+}
+
+void LogarithmicNearest::insert(std::size_t id, Point point) {
+  append_to_buffer({point, id, new_handle(id)});
   if (buffer_.size() == buffer_capacity) merge_buffer_into_trees();
+}
+
+void LogarithmicNearest::insert_many(std::span<const IdentifiedPoint> items) {
+  // Fewer than a buffer's worth may leave a merge to come; inserting them singly does that.
+  if (items.size() < buffer_capacity) {
+    NearestNeighbors::insert_many(items);
+    return;
+  }
+  merge_scratch_.clear();
+  for (auto item = items.begin(); item != items.end(); ++item) {
+    try {
+      merge_scratch_.push_back({item->point, item->id, new_handle(item->id)});
+    } catch (const std::invalid_argument&) {
+      for (const StaticKdTree::Entry& entry : merge_scratch_) {
+        handle_by_id_.erase(entry.id);
+        free_handles_.push_back(entry.handle);
+      }
+      throw;
+    }
+  }
+  move_buffer_into(merge_scratch_);
+  // Every level below the one built is emptied into it, so each level still holds at most
+  // buffer_capacity * 2^j points, the bound the buffer's merges rely on.
+  std::size_t level = 0;
+  for (;; ++level) {
+    if (level == levels_.size()) levels_.emplace_back();
+    if (!levels_[level].empty()) {
+      levels_[level].append_live_entries(merge_scratch_);
+      tombstones_ -= levels_[level].tombstone_count();
+      levels_[level].clear();
+    }
+    if (merge_scratch_.size() <= buffer_capacity << level) break;
+  }
+  build_level(level, merge_scratch_);
 }
 
 void LogarithmicNearest::remove(std::size_t id) {

@@ -91,6 +91,9 @@ class LogarithmicNearest final : public NearestNeighbors {
   explicit LogarithmicNearest(LookupCounter& counter) : NearestNeighbors(counter) {}
 
   void insert(std::size_t id, Point point) override;
+  // Builds one tree from the items, the buffer and as many of the smallest trees as it
+  // takes to fit a level, instead of merging a buffer at a time.
+  void insert_many(std::span<const IdentifiedPoint> items) override;
   void remove(std::size_t id) override;
   std::size_t size() const override { return handle_by_id_.size(); }
   void clear() override;
@@ -106,6 +109,7 @@ class LogarithmicNearest final : public NearestNeighbors {
   std::optional<std::size_t> find_nearest(Point query) const override;
   void find_within_radius(Point query, double radius, std::vector<std::size_t>& out) const override;
 
+  std::size_t new_handle(std::size_t id);
   void merge_buffer_into_trees();
   void rebuild_without_tombstones();
   void move_buffer_into(std::vector<StaticKdTree::Entry>& entries);

@@ -10,6 +10,17 @@
 
 namespace replan::geometry {
 
+void NearestNeighbors::insert_many(std::span<const IdentifiedPoint> items) {
+  for (auto item = items.begin(); item != items.end(); ++item) {
+    try {
+      insert(item->id, item->point);
+    } catch (const std::invalid_argument&) {
+      for (auto inserted = items.begin(); inserted != item; ++inserted) remove(inserted->id);
+      throw;
+    }
+  }
+}
+
 void NearestNeighbors::within_radius(Point query, double radius, std::vector<std::size_t>& out) const {
   ++counter_->lookups;
   out.clear();

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -27,6 +28,11 @@ struct LookupCounter {
   std::uint64_t lookups = 0;
 };
 
+struct IdentifiedPoint {
+  std::size_t id;
+  Point point;
+};
+
 class NearestNeighbors {
  public:
   explicit NearestNeighbors(LookupCounter& counter) : counter_(&counter) {}
@@ -36,6 +42,10 @@ class NearestNeighbors {
 
   // Throws std::invalid_argument if `id` is already in the index.
   virtual void insert(std::size_t id, Point point) = 0;
+  // Inserts every item, as insert() one after another would; an index that builds faster
+  // from many points at once does so. Throws std::invalid_argument, inserting none, if an
+  // id is already in the index or repeated among the items.
+  virtual void insert_many(std::span<const IdentifiedPoint> items);
   // Throws std::invalid_argument if `id` is not in the index.
   virtual void remove(std::size_t id) = 0;
   virtual std::size_t size() const = 0;

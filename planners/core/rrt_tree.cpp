@@ -20,7 +20,6 @@ std::size_t RrtTree::add(geometry::Point point, std::size_t parent) {
   alive_.push_back(true);
   ++live_count_;
   if (parent != no_parent) children_[parent].push_back(node);
-  index_->insert(node, point);
   return node;
 }
 
@@ -31,7 +30,7 @@ std::vector<std::size_t> RrtTree::remove_subtree(std::size_t node) {
   for (const std::size_t gone : removed) {
     alive_[gone] = false;
     children_[gone].clear();
-    index_->remove(gone);
+    if (gone < indexed_bound_) index_->remove(gone);
   }
   live_count_ -= removed.size();
   return removed;
@@ -60,7 +59,18 @@ void RrtTree::detach_from_parent(std::size_t node) {
   parents_[node] = no_parent;
 }
 
+void RrtTree::index_new_nodes() const {
+  if (indexed_bound_ == points_.size()) return;
+  to_index_.clear();
+  for (std::size_t node = indexed_bound_; node < points_.size(); ++node) {
+    if (alive_[node]) to_index_.push_back({node, points_[node]});
+  }
+  index_->insert_many(to_index_);
+  indexed_bound_ = points_.size();
+}
+
 std::vector<std::size_t> RrtTree::within(geometry::Point query, double radius) const {
+  index_new_nodes();
   std::vector<std::size_t> found;
   index_->within_radius(query, radius, found);
   return found;
@@ -74,6 +84,7 @@ std::vector<geometry::Point> RrtTree::branch(std::size_t node) const {
 
 std::vector<std::size_t> RrtTree::subtree(std::size_t node) const {
   std::vector<std::size_t> nodes{node};
+  if (node == root_) nodes.reserve(live_count_);
   for (std::size_t next = 0; next < nodes.size(); ++next) {
     const auto& below = children_[nodes[next]];
     nodes.insert(nodes.end(), below.begin(), below.end());

@@ -2,6 +2,12 @@
 // index over the nodes that counts the look-ups. Nodes can be removed with their
 // subtrees (DRRT, MP-RRT) and the tree re-rooted; node ids are never reused, so an id
 // names one point for the tree's lifetime.
+//
+// The index learns of new nodes at the next query, all at once: copying a subtree in
+// (MP-RRT grafts whole trees every tick) then costs one bulk insertion rather than one
+// per node, and a tree that is never queried (MP-RRT's forest) or a node removed before
+// the next query costs the index nothing. Queries answer as if every node had been
+// inserted when added, since the index's answers do not depend on insertion order.
 #pragma once
 
 #include <cstddef>
@@ -35,7 +41,10 @@ class RrtTree {
   std::size_t parent(std::size_t node) const { return parents_[node]; }
   const std::vector<std::size_t>& children(std::size_t node) const { return children_[node]; }
   // The node closest to `query` (ties to the smallest id). Counts one look-up.
-  std::size_t nearest(geometry::Point query) const { return *index_->nearest(query); }
+  std::size_t nearest(geometry::Point query) const {
+    index_new_nodes();
+    return *index_->nearest(query);
+  }
   // Nodes within `radius` of `query`, ascending. Counts one look-up.
   std::vector<std::size_t> within(geometry::Point query, double radius) const;
   // The points from `node` up to the root, `node` first.
@@ -46,6 +55,8 @@ class RrtTree {
 
  private:
   void detach_from_parent(std::size_t node);
+  // Inserts the live nodes added since the last query into the index.
+  void index_new_nodes() const;
 
   std::vector<geometry::Point> points_;
   std::vector<std::size_t> parents_;
@@ -54,6 +65,10 @@ class RrtTree {
   std::size_t live_count_ = 0;
   std::size_t root_ = 0;
   std::unique_ptr<geometry::NearestNeighbors> index_;
+  // Nodes below this id are in the index if live; the others wait for the next query.
+  // Mutable as the index is a cache of the nodes, filled by const queries.
+  mutable std::size_t indexed_bound_ = 0;
+  mutable std::vector<geometry::IdentifiedPoint> to_index_;  // kept for its capacity
 };
 
 }  // namespace replan::planners

@@ -9,37 +9,23 @@
 #include "planners/core/extend.h"
 #include "planners/core/parameter_table.h"
 #include "planners/core/sampling.h"
+#include "planners/mprrt/changed_regions.h"
 
 namespace replan::planners {
 namespace {
 
-// Where an edge free at the last tick may be blocked now: what moved or appeared,
-// inflated by the robot's half-size as the checker inflates obstacles.
-std::vector<geometry::Box> changed_regions(const WorldChanges& changes, double robot_half_size) {
-  std::vector<geometry::Box> regions;
-  for (const geometry::Obstacle& obstacle : changes.appeared) {
-    regions.push_back(geometry::inflate(obstacle.box, robot_half_size));
-  }
-  for (const MovedObstacle& moved : changes.moved) regions.push_back(geometry::inflate(moved.after, robot_half_size));
-  return regions;
-}
-
-bool meets_changes(const geometry::Segment& edge, const std::vector<geometry::Box>& regions) {
-  const geometry::Box box = geometry::bounding_box(edge);
-  return std::any_of(regions.begin(), regions.end(),
-                     [&box](const geometry::Box& region) { return geometry::overlaps(box, region); });
-}
-
 // The nodes whose edge from their parent is blocked now, parents before children.
 // `new_edge_child`'s edge is checked whatever the changes.
-std::vector<std::size_t> blocked_edges(const RrtTree& tree, const std::vector<geometry::Box>& regions,
+std::vector<std::size_t> blocked_edges(const RrtTree& tree, const ChangedRegions& regions,
                                        const geometry::CollisionChecker& known,
                                        std::size_t new_edge_child = RrtTree::no_parent) {
   std::vector<std::size_t> blocked;
   for (const std::size_t node : tree.subtree(tree.root())) {
     if (node == tree.root()) continue;
     const geometry::Segment edge{tree.point(tree.parent(node)), tree.point(node)};
-    if ((node == new_edge_child || meets_changes(edge, regions)) && !known.is_free(edge)) blocked.push_back(node);
+    if ((node == new_edge_child || regions.meet(geometry::bounding_box(edge))) && !known.is_free(edge)) {
+      blocked.push_back(node);
+    }
   }
   return blocked;
 }
@@ -110,7 +96,7 @@ std::size_t MpRrt::prepend(geometry::Point robot) {
 }
 
 void MpRrt::prune(const PlanningContext& context, std::size_t new_edge_child) {
-  const std::vector<geometry::Box> regions = changed_regions(context.changes, context.known.robot_half_size());
+  const ChangedRegions regions(context.changes, context.known.robot_half_size());
   // The forest first, so that the pieces added below are not checked twice.
   for (RrtTree& tree : forest_.take_all()) {
     cut_off(tree, blocked_edges(tree, regions, context.known), [&](std::size_t head) { forest_.save(tree, head); });

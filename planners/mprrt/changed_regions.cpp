@@ -1,0 +1,90 @@
+#include "planners/mprrt/changed_regions.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/exact/box_ops.h"
+
+namespace replan::planners {
+namespace {
+
+std::vector<geometry::Box> inflated_changes(const WorldChanges& changes, double robot_half_size) {
+  std::vector<geometry::Box> regions;
+  regions.reserve(changes.appeared.size() + changes.moved.size());
+  for (const geometry::Obstacle& obstacle : changes.appeared) {
+    regions.push_back(geometry::inflate(obstacle.box, robot_half_size));
+  }
+  for (const MovedObstacle& moved : changes.moved) regions.push_back(geometry::inflate(moved.after, robot_half_size));
+  return regions;
+}
+
+int cells_along(double length, double cell_size) {
+  return std::clamp(static_cast<int>(std::ceil(length / cell_size)), 1, ChangedRegions::max_cells_per_side);
+}
+
+}  // namespace
+
+ChangedRegions::ChangedRegions(const WorldChanges& changes, double robot_half_size)
+    : ChangedRegions(inflated_changes(changes, robot_half_size)) {}
+
+ChangedRegions::ChangedRegions(std::vector<geometry::Box> regions) : regions_(std::move(regions)) {
+  if (regions_.empty()) return;
+  extent_ = regions_.front();
+  for (const geometry::Box& region : regions_) {
+    extent_.min = {std::min(extent_.min.x, region.min.x), std::min(extent_.min.y, region.min.y)};
+    extent_.max = {std::max(extent_.max.x, region.max.x), std::max(extent_.max.y, region.max.y)};
+  }
+  const double cell_size = std::max(min_cell_size, std::max(extent_.width(), extent_.height()) / max_cells_per_side);
+  inverse_cell_size_ = 1 / cell_size;
+  columns_ = cells_along(extent_.width(), cell_size);
+  rows_ = cells_along(extent_.height(), cell_size);
+  // Counted first, then filed: one array for every cell's list.
+  const std::size_t cell_count = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
+  cell_starts_.assign(cell_count + 1, 0);
+  const auto for_each_cell = [this](const geometry::Box& region, auto visit) {
+    const CellRange range = cells_of(region);
+    for (int row = range.first_row; row <= range.last_row; ++row) {
+      for (int column = range.first_column; column <= range.last_column; ++column) {
+        visit(static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(column));
+      }
+    }
+  };
+  for (const geometry::Box& region : regions_)
+    for_each_cell(region, [this](std::size_t cell) { ++cell_starts_[cell + 1]; });
+  for (std::size_t cell = 0; cell < cell_count; ++cell) cell_starts_[cell + 1] += cell_starts_[cell];
+  filed_.resize(cell_starts_.back());
+  std::vector<std::size_t> next(cell_starts_.begin(), cell_starts_.end() - 1);
+  for (std::size_t index = 0; index < regions_.size(); ++index) {
+    for_each_cell(regions_[index], [&](std::size_t cell) { filed_[next[cell]++] = index; });
+  }
+}
+
+// One monotone mapping for filing and asking, clamped to the grid: two boxes that overlap
+// share a point, whose cell is in both boxes' ranges, so the grid loses no overlap.
+int ChangedRegions::cell_of(double value, double origin, int count) const {
+  const double cell = std::floor((value - origin) * inverse_cell_size_);
+  if (!(cell > 0)) return 0;
+  return cell >= count ? count - 1 : static_cast<int>(cell);
+}
+
+ChangedRegions::CellRange ChangedRegions::cells_of(const geometry::Box& box) const {
+  return {cell_of(box.min.x, extent_.min.x, columns_), cell_of(box.max.x, extent_.min.x, columns_),
+          cell_of(box.min.y, extent_.min.y, rows_), cell_of(box.max.y, extent_.min.y, rows_)};
+}
+
+bool ChangedRegions::meet(const geometry::Box& box) const {
+  if (regions_.empty() || !geometry::overlaps(box, extent_)) return false;
+  const CellRange range = cells_of(box);
+  for (int row = range.first_row; row <= range.last_row; ++row) {
+    const std::size_t row_start = static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_);
+    for (int column = range.first_column; column <= range.last_column; ++column) {
+      const std::size_t cell = row_start + static_cast<std::size_t>(column);
+      for (std::size_t at = cell_starts_[cell]; at < cell_starts_[cell + 1]; ++at) {
+        if (geometry::overlaps(box, regions_[filed_[at]])) return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace replan::planners
