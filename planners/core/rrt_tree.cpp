@@ -15,12 +15,22 @@ std::size_t RrtTree::add(geometry::Point point, std::size_t parent) {
     throw std::invalid_argument("RrtTree::add: the parent is not in the tree");
   const std::size_t node = points_.size();
   points_.push_back(point);
-  parents_.push_back(parent);
-  children_.emplace_back();
+  parents_.push_back(no_parent);
+  links_.emplace_back();
   alive_.push_back(true);
   ++live_count_;
-  if (parent != no_parent) children_[parent].push_back(node);
+  attach_to_parent(node, parent);
   return node;
+}
+
+void RrtTree::reserve(std::size_t count) {
+  if (points_.size() + count <= points_.capacity()) return;
+  // Growing geometrically still, so that many reservations cost no more than adding.
+  const std::size_t total = std::max(points_.size() + count, 2 * points_.capacity());
+  points_.reserve(total);
+  parents_.reserve(total);
+  links_.reserve(total);
+  alive_.reserve(total);
 }
 
 std::vector<std::size_t> RrtTree::remove_subtree(std::size_t node) {
@@ -29,7 +39,7 @@ std::vector<std::size_t> RrtTree::remove_subtree(std::size_t node) {
   detach_from_parent(node);
   for (const std::size_t gone : removed) {
     alive_[gone] = false;
-    children_[gone].clear();
+    links_[gone] = Links{};
     if (gone < indexed_bound_) index_->remove(gone);
   }
   live_count_ -= removed.size();
@@ -43,19 +53,39 @@ void RrtTree::reroot(std::size_t node) {
   while (current != no_parent) {
     const std::size_t next = parents_[current];
     detach_from_parent(current);
-    parents_[current] = previous;
-    if (previous != no_parent) children_[previous].push_back(current);
+    attach_to_parent(current, previous);
     previous = current;
     current = next;
   }
   root_ = node;
 }
 
+// As the last child, as a list of children appends.
+void RrtTree::attach_to_parent(std::size_t node, std::size_t parent) {
+  parents_[node] = parent;
+  if (parent == no_parent) return;
+  Links& parent_links = links_[parent];
+  links_[node].previous_sibling = parent_links.last_child;
+  links_[node].next_sibling = no_parent;
+  if (parent_links.last_child == no_parent) {
+    parent_links.first_child = node;
+  } else {
+    links_[parent_links.last_child].next_sibling = node;
+  }
+  parent_links.last_child = node;
+}
+
 void RrtTree::detach_from_parent(std::size_t node) {
   const std::size_t parent = parents_[node];
   if (parent == no_parent) return;
-  auto& siblings = children_[parent];
-  siblings.erase(std::find(siblings.begin(), siblings.end(), node));
+  Links& links = links_[node];
+  Links& parent_links = links_[parent];
+  (links.previous_sibling == no_parent ? parent_links.first_child : links_[links.previous_sibling].next_sibling) =
+      links.next_sibling;
+  (links.next_sibling == no_parent ? parent_links.last_child : links_[links.next_sibling].previous_sibling) =
+      links.previous_sibling;
+  links.next_sibling = no_parent;
+  links.previous_sibling = no_parent;
   parents_[node] = no_parent;
 }
 
@@ -86,8 +116,9 @@ std::vector<std::size_t> RrtTree::subtree(std::size_t node) const {
   std::vector<std::size_t> nodes{node};
   if (node == root_) nodes.reserve(live_count_);
   for (std::size_t next = 0; next < nodes.size(); ++next) {
-    const auto& below = children_[nodes[next]];
-    nodes.insert(nodes.end(), below.begin(), below.end());
+    for (std::size_t child = links_[nodes[next]].first_child; child != no_parent; child = links_[child].next_sibling) {
+      nodes.push_back(child);
+    }
   }
   return nodes;
 }

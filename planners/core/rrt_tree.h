@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <iterator>
 #include <memory>
 #include <vector>
 
@@ -20,12 +21,52 @@
 namespace replan::planners {
 
 class RrtTree {
+  struct Links;
+
  public:
   static constexpr std::size_t no_parent = static_cast<std::size_t>(-1);
+
+  // A node's children, in the order they were attached.
+  class Children {
+   public:
+    class iterator {
+     public:
+      using iterator_category = std::forward_iterator_tag;
+      using value_type = std::size_t;
+      using difference_type = std::ptrdiff_t;
+      using pointer = const std::size_t*;
+      using reference = std::size_t;
+      iterator() = default;
+      iterator(const Links* links, std::size_t node) : links_(links), node_(node) {}
+      std::size_t operator*() const { return node_; }
+      iterator& operator++();
+      iterator operator++(int) {
+        iterator before = *this;
+        ++*this;
+        return before;
+      }
+      friend bool operator==(const iterator& a, const iterator& b) { return a.node_ == b.node_; }
+
+     private:
+      const Links* links_ = nullptr;
+      std::size_t node_ = no_parent;
+    };
+
+    Children(const Links* links, std::size_t first) : links_(links), first_(first) {}
+    iterator begin() const { return {links_, first_}; }
+    iterator end() const { return {links_, no_parent}; }
+    bool empty() const { return first_ == no_parent; }
+
+   private:
+    const Links* links_;
+    std::size_t first_;
+  };
 
   RrtTree(geometry::Point root, geometry::NearestNeighborsKind kind, geometry::LookupCounter& lookups);
 
   std::size_t add(geometry::Point point, std::size_t parent);
+  // Makes room for `count` more nodes, so that adding them does not reallocate.
+  void reserve(std::size_t count);
   // Removes `node` and its descendants; returns them, `node` first. The root can be
   // removed only with the whole tree.
   std::vector<std::size_t> remove_subtree(std::size_t node);
@@ -39,7 +80,7 @@ class RrtTree {
   bool contains(std::size_t node) const { return node < alive_.size() && alive_[node]; }
   geometry::Point point(std::size_t node) const { return points_[node]; }
   std::size_t parent(std::size_t node) const { return parents_[node]; }
-  const std::vector<std::size_t>& children(std::size_t node) const { return children_[node]; }
+  Children children(std::size_t node) const { return {links_.data(), links_[node].first_child}; }
   // The node closest to `query` (ties to the smallest id). Counts one look-up.
   std::size_t nearest(geometry::Point query) const {
     index_new_nodes();
@@ -54,13 +95,23 @@ class RrtTree {
   void append_edges(std::vector<geometry::Segment>& out) const;
 
  private:
+  // Sibling lists threaded through the nodes: no allocation per node, and a child leaves
+  // its parent in constant time.
+  struct Links {
+    std::size_t first_child = no_parent;
+    std::size_t last_child = no_parent;
+    std::size_t next_sibling = no_parent;
+    std::size_t previous_sibling = no_parent;
+  };
+
+  void attach_to_parent(std::size_t node, std::size_t parent);
   void detach_from_parent(std::size_t node);
   // Inserts the live nodes added since the last query into the index.
   void index_new_nodes() const;
 
   std::vector<geometry::Point> points_;
   std::vector<std::size_t> parents_;
-  std::vector<std::vector<std::size_t>> children_;
+  std::vector<Links> links_;
   std::vector<bool> alive_;
   std::size_t live_count_ = 0;
   std::size_t root_ = 0;
@@ -70,5 +121,10 @@ class RrtTree {
   mutable std::size_t indexed_bound_ = 0;
   mutable std::vector<geometry::IdentifiedPoint> to_index_;  // kept for its capacity
 };
+
+inline RrtTree::Children::iterator& RrtTree::Children::iterator::operator++() {
+  node_ = links_[node_].next_sibling;
+  return *this;
+}
 
 }  // namespace replan::planners

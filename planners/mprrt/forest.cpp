@@ -15,6 +15,10 @@ std::vector<GraftedNode> graft_subtree(RrtTree& target, std::size_t attach, cons
                                        std::size_t source_node) {
   // Breadth first, the list itself the queue: each parent is copied before its children.
   std::vector<GraftedNode> grafted{{source_node, attach}};
+  if (source_node == source.root()) {
+    grafted.reserve(source.size());
+    target.reserve(source.size() - 1);
+  }
   for (std::size_t next = 0; next < grafted.size(); ++next) {
     const GraftedNode parent = grafted[next];
     for (const std::size_t child : source.children(parent.source)) {

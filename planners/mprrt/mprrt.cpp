@@ -20,6 +20,14 @@ std::vector<std::size_t> blocked_edges(const RrtTree& tree, const ChangedRegions
                                        const geometry::CollisionChecker& known,
                                        std::size_t new_edge_child = RrtTree::no_parent) {
   std::vector<std::size_t> blocked;
+  // Nothing changed but the robot's new edge: no need to walk the tree.
+  if (regions.empty()) {
+    if (new_edge_child != RrtTree::no_parent &&
+        !known.is_free(geometry::Segment{tree.point(tree.parent(new_edge_child)), tree.point(new_edge_child)})) {
+      blocked.push_back(new_edge_child);
+    }
+    return blocked;
+  }
   for (const std::size_t node : tree.subtree(tree.root())) {
     if (node == tree.root()) continue;
     const geometry::Segment edge{tree.point(tree.parent(node)), tree.point(node)};

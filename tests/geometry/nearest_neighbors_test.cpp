@@ -390,6 +390,46 @@ TEST_CASE("every index matches the reference through random sequences", "[neares
   }
 }
 
+// Bulk insertions of every size around the logarithmic method's buffer, between removals,
+// into every index; and a bulk with a repeated id, which must leave the index unchanged.
+TEST_CASE("insert_many answers as single insertions do", "[nearest]") {
+  for (const auto kind : all_kinds) {
+    for (const auto layout : {Layout::uniform, Layout::grid}) {
+      INFO("index " << to_string(kind) << ", layout " << to_string(layout));
+      LookupCounter counter;
+      const auto index = make_nearest_neighbors(kind, counter);
+      Reference reference;
+      PointSource source(layout, 11);
+      std::size_t next_id = 0;
+      for (const std::size_t burst : {1, 63, 64, 65, 5, 200, 1, 900, 64, 3000, 10}) {
+        std::vector<IdentifiedPoint> items;
+        for (std::size_t i = 0; i < burst; ++i) items.push_back({next_id++, source.query()});
+        index->insert_many(items);
+        for (const IdentifiedPoint& item : items) reference.insert(item.id, item.point);
+        for (std::size_t i = 0; i < burst; i += 3) {  // leaves tombstones in the new trees
+          index->remove(items[i].id);
+          reference.remove(items[i].id);
+        }
+        REQUIRE(index->size() == reference.size());
+        for (int query = 0; query < 50; ++query) {
+          require_same_queries(*index, reference, counter, source.query(), layout == Layout::grid ? 1.5 : 40);
+        }
+      }
+      std::vector<IdentifiedPoint> repeated;
+      for (std::size_t i = 0; i < 100; ++i) repeated.push_back({next_id + i, source.query()});
+      repeated.push_back({next_id + 7, source.query()});
+      REQUIRE_THROWS_AS(index->insert_many(repeated), std::invalid_argument);
+      REQUIRE(index->size() == reference.size());
+      const std::vector<IdentifiedPoint> present{{next_id + 500, source.query()}, {next_id - 2, source.query()}};
+      REQUIRE_THROWS_AS(index->insert_many(present), std::invalid_argument);
+      REQUIRE(index->size() == reference.size());
+      for (int query = 0; query < 50; ++query) {
+        require_same_queries(*index, reference, counter, source.query(), layout == Layout::grid ? 1.5 : 40);
+      }
+    }
+  }
+}
+
 TEST_CASE("the logarithmic method stays exact through many levels and rebuilds", "[nearest]") {
   LookupCounter counter;
   LogarithmicNearest index(counter);

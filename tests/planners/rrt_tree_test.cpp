@@ -1,6 +1,8 @@
 #include "planners/core/rrt_tree.h"
 
 #include <catch2/catch.hpp>
+#include <random>
+#include <vector>
 
 using namespace replan::geometry;
 using replan::planners::RrtTree;
@@ -26,7 +28,8 @@ TEST_CASE("removing a subtree takes its descendants and only them", "[tree]") {
   CHECK(tree.remove_subtree(1) == std::vector<std::size_t>{1, 3, 4});
   CHECK(tree.size() == 3);
   CHECK_FALSE(tree.contains(3));
-  CHECK(tree.children(0) == std::vector<std::size_t>{2});
+  const RrtTree::Children children = tree.children(0);
+  CHECK(std::vector<std::size_t>(children.begin(), children.end()) == std::vector<std::size_t>{2});
   // The removed points are gone from the index too.
   CHECK(tree.nearest({-2, 2}) == 0);
   CHECK(tree.add({5, 5}, 5) == 6);  // ids are not reused
@@ -48,4 +51,76 @@ TEST_CASE("re-rooting reverses the links on the way to the old root", "[tree]") 
   std::vector<replan::geometry::Segment> edges;
   tree.append_edges(edges);
   CHECK(edges.size() == 5);
+}
+
+TEST_CASE("children keep their order through removals and re-rooting", "[tree]") {
+  LookupCounter lookups;
+  RrtTree tree = small_tree(lookups);
+  const auto children_of = [&tree](std::size_t node) {
+    const RrtTree::Children children = tree.children(node);
+    return std::vector<std::size_t>(children.begin(), children.end());
+  };
+  tree.add({3, 3}, 0);  // node 6, 0's last child
+  tree.remove_subtree(2);
+  CHECK(children_of(0) == std::vector<std::size_t>{1, 6});
+  // 4 leaves 1, whose remaining child is 3; 1 then takes its old parent 0 as last child.
+  tree.reroot(4);
+  CHECK(children_of(4) == std::vector<std::size_t>{1});
+  CHECK(children_of(1) == std::vector<std::size_t>{3, 0});
+  CHECK(children_of(0) == std::vector<std::size_t>{6});
+  CHECK(children_of(3).empty());
+  CHECK(tree.subtree(4) == std::vector<std::size_t>{4, 1, 3, 0, 6});
+}
+
+// The index learns of nodes at the next query, in bulk; its answers must be those of a
+// scan over the live nodes (ties to the smallest id) whatever was added, removed or
+// re-rooted in between. Points on a small grid make ties common.
+TEST_CASE("a tree's queries match a scan of its live nodes through bulk growth and cuts", "[tree]") {
+  for (const auto kind : {NearestNeighborsKind::logarithmic, NearestNeighborsKind::brute_force,
+                          NearestNeighborsKind::bucket_grid, NearestNeighborsKind::kd_tree}) {
+    INFO("index " << to_string(kind));
+    std::mt19937_64 random(5);
+    std::uniform_int_distribution<int> coordinate(0, 60);
+    const auto some_point = [&] { return Point{coordinate(random) * 0.5, coordinate(random) * 0.5}; };
+    LookupCounter lookups;
+    RrtTree tree({0, 0}, kind, lookups);
+    const auto live_nodes = [&tree] {
+      std::vector<std::size_t> live;
+      for (std::size_t node = 0; node < tree.id_bound(); ++node) {
+        if (tree.contains(node)) live.push_back(node);
+      }
+      return live;
+    };
+    for (int round = 0; round < 60; ++round) {
+      std::vector<std::size_t> live = live_nodes();
+      // Bursts of every size around the logarithmic method's buffer of 64.
+      const int burst = round % 4 == 0 ? 300 : round % 3 == 0 ? 64 : round % 2 == 0 ? 63 : 1;
+      for (int i = 0; i < burst; ++i) {
+        live.push_back(tree.add(some_point(), live[random() % live.size()]));
+      }
+      if (round % 5 == 4) {
+        const std::size_t cut = live[random() % live.size()];
+        if (cut != tree.root()) tree.remove_subtree(cut);
+      }
+      if (round % 7 == 6) tree.reroot(live_nodes()[random() % tree.size()]);
+      live = live_nodes();
+      for (int query = 0; query < 20; ++query) {
+        const Point at = some_point();
+        std::size_t nearest = live.front();
+        std::vector<std::size_t> within;
+        const auto squared_distance = [&](std::size_t node) {
+          const double dx = tree.point(node).x - at.x;
+          const double dy = tree.point(node).y - at.y;
+          return dx * dx + dy * dy;
+        };
+        for (const std::size_t node : live) {
+          const double d = squared_distance(node);
+          if (d < squared_distance(nearest)) nearest = node;  // ascending ids: strict < keeps the smallest
+          if (d <= 2.0 * 2.0) within.push_back(node);
+        }
+        REQUIRE(tree.nearest(at) == nearest);
+        REQUIRE(tree.within(at, 2.0) == within);
+      }
+    }
+  }
 }
