@@ -60,9 +60,10 @@ ChangedRegions::ChangedRegions(std::vector<geometry::Box> regions) : regions_(st
 }
 
 // One monotone mapping for filing and asking, clamped to the grid: two boxes that overlap
-// share a point, whose cell is in both boxes' ranges, so the grid loses no overlap.
+// share a point, whose cell is in both boxes' ranges, so the grid loses no overlap. The
+// conversion truncates, which for the positive offsets left is the floor.
 int ChangedRegions::cell_of(double value, double origin, int count) const {
-  const double cell = std::floor((value - origin) * inverse_cell_size_);
+  const double cell = (value - origin) * inverse_cell_size_;
   if (!(cell > 0)) return 0;
   return cell >= count ? count - 1 : static_cast<int>(cell);
 }
