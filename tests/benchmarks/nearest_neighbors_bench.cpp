@@ -7,6 +7,8 @@
 //
 // CGAL's kd-tree rebuilds itself on every step's query, O(N log N), so it times fewer
 // steps (1,000 at N = 1,000, 100 beyond) to finish in seconds.
+//
+// Also the time per node of filling an index with such a tree, node by node or in bulk.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -75,7 +77,38 @@ void bm_rrt_step(benchmark::State& state, NearestNeighborsKind kind, std::int64_
                                               benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// Filling an empty index with a grown tree of N nodes and asking it once, as MP-RRT does
+// for every tree it grafts or cuts out: one insertion per node, or one bulk insertion.
+void bm_fill(benchmark::State& state, NearestNeighborsKind kind, bool bulk) {
+  const std::vector<Point>& tree = grown_tree(static_cast<std::size_t>(state.range(0)));
+  std::vector<IdentifiedPoint> items;
+  for (std::size_t id = 0; id < tree.size(); ++id) items.push_back({id, tree[id]});
+  LookupCounter counter;
+  std::unique_ptr<NearestNeighbors> index;
+  for (auto _ : state) {
+    state.PauseTiming();
+    index = make_nearest_neighbors(kind, counter);
+    state.ResumeTiming();
+    if (bulk) {
+      index->insert_many(items);
+    } else {
+      for (const IdentifiedPoint& item : items) index->insert(item.id, item.point);
+    }
+    benchmark::DoNotOptimize(index->nearest({400, 300}));
+  }
+  state.counters["node"] = benchmark::Counter(static_cast<double>(tree.size() * state.iterations()),
+                                              benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 [[maybe_unused]] const bool registered = [] {
+  for (const bool bulk : {false, true}) {
+    for (const std::int64_t size : {100, 1'000, 10'000}) {
+      benchmark::RegisterBenchmark(bulk ? "fill/logarithmic/bulk" : "fill/logarithmic/single", bm_fill,
+                                   NearestNeighborsKind::logarithmic, bulk)
+          ->Arg(size)
+          ->Unit(benchmark::kMicrosecond);
+    }
+  }
   for (const auto kind : {NearestNeighborsKind::brute_force, NearestNeighborsKind::kd_tree,
                           NearestNeighborsKind::logarithmic, NearestNeighborsKind::bucket_grid}) {
     for (const std::int64_t size : {250, 1'000, 10'000, 100'000}) {
