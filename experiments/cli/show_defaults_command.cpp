@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "experiments/scenario/conditions.h"
 #include "experiments/scenario/scenario_keys.h"
 
 namespace replan::experiments {
@@ -70,6 +71,16 @@ void show_defaults(std::ostream& out) {
                          "] table makes one scenario per value of one key, each named NAME-VALUE; the key is then set "
                          "by the sweep only, e.g.:");
   out << "# [" << sweep_table << "]\n# key = \"moving.count\"\n# values = [10, 20, 30, 40, 50]\n";
+  // The other preset: the keys whose values it changes.
+  Scenario thesis;
+  apply_conditions(thesis, Conditions::thesis);
+  out << '\n';
+  print_comment(out, "conditions = \"thesis\" sets these keys (a key the file sets keeps the file's value):");
+  for (const ScenarioKey& key : scenario_keys()) {
+    const std::optional<std::string> today_text = key.value_text(defaults);
+    const std::optional<std::string> thesis_text = key.value_text(thesis);
+    if (thesis_text && thesis_text != today_text) out << "# " << key.name << " = " << *thesis_text << '\n';
+  }
 }
 
 }  // namespace replan::experiments

@@ -15,6 +15,7 @@
 #include "experiments/report/report_standings.h"
 #include "experiments/report/report_summary.h"
 #include "experiments/report/report_thesis.h"
+#include "experiments/report/thesis_cost_fit.h"
 #include "experiments/runner/column_dictionary.h"
 #include "experiments/runner/experiment_runs_file.h"
 
@@ -99,6 +100,10 @@ void write_report(const ReportOptions& options) {
     if (thesis) write_rankings_markdown(rankings, markdown);
     write_standings_markdown(standing, markdown);
     if (!markdown.flush()) throw std::runtime_error((options.folder / "summary.md").string() + ": cannot be written");
+  }
+  if (thesis) {
+    const CostFit fit = fit_thesis_costs(runs, *thesis);
+    if (!fit.rows.empty()) write_cost_fit(fit, options.folder);
   }
   write_rankings_latex(rankings, options.folder / "rankings.tex");
   write_standings_latex(standing, options.folder / "standings.tex");

@@ -155,6 +155,7 @@ std::optional<ThesisResults> ThesisReference::for_scenario(const std::string& sc
     }
   }
   if (results.rows.empty()) return std::nullopt;
+  results.map = map;
   return results;
 }
 

@@ -22,6 +22,7 @@ struct ThesisRow {
 struct ThesisResults {
   std::string source;        // where the numbers are printed: "table 4.1 (dynamic environment, map 1)"
   bool approximate = false;  // read off a figure
+  int map = 0;               // the thesis's map 1 or 2
   std::vector<ThesisRow> rows;
 };
 

@@ -32,6 +32,15 @@ const std::vector<ColumnEntry>& runs_file_dictionary() {
       {"status", "",
        "ok, or why the run has no measurements: `error: ` and what it threw, `crashed: ` and the signal, "
        "`timeout: ` and the limit"},
+      {"cells_walked", "count",
+       "grid cells (static and moving grids) the planner's collision checks read: the primitive work behind C.C.; "
+       "empty in rows of a replan that did not count it"},
+      {"static_rectangles_tested", "count",
+       "inflated static rectangles the planner's collision checks tested (a rectangle filed in several cells a "
+       "segment crosses, once per cell)"},
+      {"moving_rectangles_tested", "count", "inflated moving squares the planner's collision checks tested"},
+      {"points_visited", "count",
+       "stored points whose distance to the query the planner's look-ups computed: the primitive work behind N.N."},
   };
   return columns;
 }

@@ -119,7 +119,7 @@ ConformanceCheck check_static_paths(const planners::PlannerDescription& planner,
         const planners::WorldChanges no_changes;
         const planners::PlanningContext context{*map.start, *map.goal, known, no_changes, 0};
         for (int tick = 0; tick < static_ticks; ++tick) {
-          const auto budget = planners::Budget::of_work(scenario.work_per_tick, known, lookups);
+          const auto budget = planners::Budget::of_work(scenario.work_per_tick, known, lookups, scenario.work_weights);
           planning->plan(context, budget);
           worst.note(budget.spent(), scenario.work_per_tick, where + " tick " + std::to_string(tick));
           const auto& waypoints = planning->path().waypoints();

@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::string_view known_keys = "name, scenarios, planners, plugins, runs and replays";
+constexpr std::string_view known_keys = "name, scenarios, planners, plugins, runs, conditions and replays";
 
 std::size_t line_of(const toml::node& node) { return node.source().begin.line; }
 
@@ -40,6 +40,7 @@ class ExperimentFileReader {
     // Before the planners, which may name the plugins' planners wherever the key stands.
     if (const toml::node* plugins = root.get("plugins")) load_plugins(nonempty_array(*plugins, "plugins"));
     const toml::node* replays = nullptr;
+    std::optional<Conditions> conditions;
     for (const auto& [key, node] : entries) {
       if (key == "plugins") continue;
       if (key == "name") {
@@ -56,13 +57,15 @@ class ExperimentFileReader {
         runs = integer->get();
       } else if (key == "replays") {
         replays = node;
+      } else if (key == "conditions") {
+        conditions = read_conditions(*node);
       } else {
         fail(line_of(*node), "unknown key '" + key + "' (an experiment file has " + std::string(known_keys) + ")");
       }
     }
     if (!scenario_files) fail(0, "needs scenarios = [\"FILE.toml\", ...], the scenario files to run");
     if (experiment_.planners.empty()) fail(0, "needs planners = [\"NAME\", ...] (replan list-planners lists them)");
-    read_scenario_files(*scenario_files, runs);
+    read_scenario_files(*scenario_files, runs, conditions);
     if (replays) read_replays(*replays);
     return std::move(experiment_);
   }
@@ -124,13 +127,22 @@ class ExperimentFileReader {
     }
   }
 
-  void read_scenario_files(const toml::array& files, std::optional<std::int64_t> runs) {
+  Conditions read_conditions(const toml::node& node) const {
+    const std::string name = string_value(node, "conditions");
+    for (const Conditions choice : {Conditions::today, Conditions::thesis}) {
+      if (name == to_string(choice)) return choice;
+    }
+    fail(line_of(node), "conditions must be \"today\" or \"thesis\", got \"" + name + "\"");
+  }
+
+  void read_scenario_files(const toml::array& files, std::optional<std::int64_t> runs,
+                           std::optional<Conditions> conditions) {
     std::set<fs::path> seen;
     for (const toml::node& node : files) {
       const fs::path file = (experiment_.file.parent_path() / string_value(node, "scenarios")).lexically_normal();
       if (!fs::is_regular_file(file)) fail(line_of(node), "scenario file " + file.string() + " does not exist");
       if (!seen.insert(file).second) fail(line_of(node), "scenarios names " + file.string() + " twice");
-      for (Scenario& scenario : read_scenarios(file)) {
+      for (Scenario& scenario : read_scenarios(file, conditions)) {
         if (runs) scenario.runs = static_cast<int>(*runs);
         check_planner_names(scenario);
         for (const planners::PlannerDescription* planner : experiment_.planners) {

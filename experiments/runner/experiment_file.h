@@ -4,6 +4,8 @@
 //   scenarios = ["../scenarios/dynamic-map1.toml", "../scenarios/dynamic-map2.toml"]
 //   planners = ["rrt-connect"]              # names from `replan list-planners`
 //   runs = 10                                # optional: overrides each scenario's runs
+//   conditions = "thesis"                    # optional: the preset of scenarios that choose
+//                                            # none (experiments/scenario/conditions.h)
 //   plugins = ["plugins/libmine.so"]         # optional: planner plugins to load first
 //   replays = [2]                            # optional: these runs of every scenario and
 //                                            # planner also as replay pages (replays/*.html)

@@ -63,19 +63,29 @@ constexpr FailurePrefix failure_prefixes[] = {{status_error_prefix, RunStatus::e
                                               {status_crashed_prefix, RunStatus::crashed},
                                               {status_timeout_prefix, RunStatus::timeout}};
 
-// The columns of a runs.csv written before replan measured each run's memory.
-const std::vector<std::string>& columns_without_memory() {
+// The columns of a runs.csv written before replan counted the primitive work, and of one
+// written before it measured each run's memory too.
+const std::vector<std::string>& columns_without_primitive_work() {
   static const std::vector<std::string> columns = [] {
     std::vector<std::string> names = runs_file_columns();
+    for (const std::string& name : primitive_work_columns()) std::erase(names, name);
+    return names;
+  }();
+  return columns;
+}
+
+const std::vector<std::string>& columns_without_memory() {
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> names = columns_without_primitive_work();
     std::erase(names, "peak_rss_mib");
     return names;
   }();
   return columns;
 }
 
-// Whether a runs.csv of an older replan, without peak_rss_mib, is read (its runs' memory
-// unmeasured) or refused: reports may read it, an experiment must not append rows of
-// more columns to it.
+// Whether a runs.csv of an older replan, without peak_rss_mib or the primitive work, is
+// read (those unmeasured) or refused: reports may read it, an experiment must not append
+// rows of more columns to it.
 enum class OlderColumns { read, refuse };
 
 // The results of the complete lines of a runs.csv (every line ended by '\n').
@@ -84,6 +94,7 @@ std::vector<RunResult> parse_rows(std::string_view text, const fs::path& file, O
   std::set<RunKey> keys;
   std::size_t line_number = 0;
   bool without_memory = false;
+  bool without_primitive_work = false;
   while (!text.empty()) {
     const std::size_t end = text.find('\n');
     std::string_view line = text.substr(0, end);
@@ -94,18 +105,23 @@ std::vector<RunResult> parse_rows(std::string_view text, const fs::path& file, O
     if (!fields) fail(file, line_number, "malformed CSV (an unclosed quote or text after a closing quote)");
     if (line_number == 1) {
       without_memory = *fields == columns_without_memory();
-      if (without_memory && older == OlderColumns::refuse) {
+      without_primitive_work = without_memory || *fields == columns_without_primitive_work();
+      if (without_primitive_work && older == OlderColumns::refuse) {
         fail(file, 1,
-             "was written by an older replan, without the peak_rss_mib column; write to another folder to run "
-             "more");
+             std::string("was written by an older replan, without the ") +
+                 (without_memory ? "peak_rss_mib and primitive work columns" : "primitive work columns") +
+                 "; write to another folder to run more");
       }
-      if (*fields != runs_file_columns() && !without_memory) {
+      if (*fields != runs_file_columns() && !without_primitive_work) {
         fail(file, 1, "the columns are not those of this replan's runs.csv; write to another folder");
       }
       continue;
     }
     if (without_memory && fields->size() == columns_without_memory().size()) {
       fields->insert(fields->begin() + static_cast<std::ptrdiff_t>(runs_file_column("peak_rss_mib")), "");
+    }
+    if (without_primitive_work && fields->size() == columns_without_primitive_work().size()) {
+      fields->resize(runs_file_columns().size());
     }
     if (fields->size() != runs_file_columns().size()) {
       fail(file, line_number,
@@ -129,8 +145,10 @@ std::string header_line() { return csv_line(runs_file_columns()); }
 
 const std::vector<std::string>& runs_file_columns() {
   static const std::vector<std::string> columns = [] {
+    // The status stands where it stood before the primitive work's columns were added.
     std::vector<std::string> names = run_record_columns();
-    names.emplace_back("status");
+    const auto work = names.end() - static_cast<std::ptrdiff_t>(primitive_work_columns().size());
+    names.insert(work, "status");
     return names;
   }();
   return columns;
@@ -176,7 +194,8 @@ RunRow row_of(const RunResult& result) {
 
 RunRow ok_row(const RunRecord& record) {
   RunRow row{run_record_values(record)};
-  row.values.emplace_back(status_ok);
+  row.values.insert(row.values.begin() + static_cast<std::ptrdiff_t>(runs_file_column("status")),
+                    std::string(status_ok));
   return row;
 }
 
@@ -186,7 +205,7 @@ RunRow failed_row(const RunKey& key, std::uint64_t seed, std::string status) {
   row.values[planner_column] = key.planner;
   row.values[run_column] = std::to_string(key.run);
   row.values[seed_column] = std::to_string(seed);
-  row.values.back() = std::move(status);
+  row.values[runs_file_column("status")] = std::move(status);
   return row;
 }
 

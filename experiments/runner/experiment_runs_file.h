@@ -26,7 +26,8 @@ struct RunKey {
   friend auto operator<=>(const RunKey&, const RunKey&) = default;
 };
 
-// Every column of runs.csv, in order: run_record_columns(), then "status".
+// Every column of runs.csv, in order: run_record_columns() with "status" before the
+// primitive work's columns (appended last when they were added).
 const std::vector<std::string>& runs_file_columns();
 // The index of a column of runs.csv; throws std::invalid_argument for an unknown name.
 std::size_t runs_file_column(std::string_view name);

@@ -28,6 +28,16 @@ std::string_view to_string(ContactRule rule) {
   return "invalid";
 }
 
+std::string_view to_string(Conditions conditions) {
+  switch (conditions) {
+    case Conditions::today:
+      return "today";
+    case Conditions::thesis:
+      return "thesis";
+  }
+  return "invalid";
+}
+
 std::string_view to_string(ClockMode mode) {
   switch (mode) {
     case ClockMode::work:

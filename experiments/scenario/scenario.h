@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "geometry/nearest/nearest_neighbors.h"
+#include "planners/core/budget.h"
 
 namespace replan::experiments {
 
@@ -21,6 +22,10 @@ enum class Environment {
   partially_known,  // the map's hidden obstacles appear when sensed
   unknown,          // every static obstacle of the map is hidden until sensed
 };
+
+// The machine a run plans on (experiments/scenario/conditions.h): today's, on which the
+// budget never binds, or the thesis's, fitted to its tables, on which planning runs out of time.
+enum class Conditions { today, thesis };
 
 enum class ClockMode {
   work,        // deterministic: the per-tick budget counts collision checks and look-ups
@@ -83,6 +88,10 @@ struct Scenario {
   // thesis-era machine did in a 50 ms tick, and enough for the RRT-Connect variant to
   // connect map 1 in a few ticks.
   double work_per_tick = 2000;
+  // What each counted thing weighs against work_per_tick: today one unit per check and per
+  // look-up; under the thesis's conditions, microseconds of its machine per primitive.
+  planners::WorkWeights work_weights;
+  Conditions conditions = Conditions::today;
   double wall_seconds_per_tick = 0.05;  // real-time mode: the tick itself
   double cutoff_seconds = 300;          // the thesis's five minutes (§4.3)
   ContactRule contact = ContactRule::counted;
@@ -98,6 +107,7 @@ struct Scenario {
 
 std::string_view to_string(Environment environment);
 std::string_view to_string(ClockMode mode);
+std::string_view to_string(Conditions conditions);
 std::string_view to_string(ContactRule rule);
 
 }  // namespace replan::experiments

@@ -1,5 +1,7 @@
 #include "experiments/scenario/scenario_keys.h"
 
+#include "experiments/scenario/conditions.h"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -167,6 +169,26 @@ ScenarioKey file_key(std::string_view name, Access access, std::string_view mean
           [access](const Scenario& scenario) { return path_text(access(scenario)); }, unset_example};
 }
 
+// The preset: choosing it sets its keys; the reader applies it before any other key of the
+// file, so a key the file sets keeps the file's value.
+ScenarioKey conditions_key() {
+  constexpr std::array choices = {Conditions::today, Conditions::thesis};
+  ScenarioKey key = choice_key(
+      "conditions", choices, [](auto& s) -> auto& { return s.conditions; },
+      "The machine planning runs on, a preset of robot_speed, work_per_tick and the work weights: today (the "
+      "default: a check or a look-up is one unit, 2,000 a tick, the budget never binds) or thesis (a check costs "
+      "the grid cells it walks and the rectangles it tests, a look-up the points it visits, in microseconds of the "
+      "thesis's machine fitted to its tables 4.1 to 4.5, 50,000 a 50 ms tick, and the robot at 165 units/s so that "
+      "no thesis mean time beats our shortest path). Keys the file sets override the preset's.");
+  key.assign = [chosen = key.assign](Scenario& scenario, const ScenarioValue& value,
+                                     const fs::path& directory) -> Problem {
+    if (Problem problem = chosen(scenario, value, directory)) return problem;
+    apply_conditions(scenario, scenario.conditions);
+    return std::nullopt;
+  };
+  return key;
+}
+
 ScenarioKey name_key() {
   return {"name",
           "The scenario's name in results; unset, the scenario file's name without its extension. A [sweep] appends "
@@ -195,6 +217,7 @@ std::vector<ScenarioKey> make_scenario_keys() {
                                   geometry::NearestNeighborsKind::bucket_grid};
   return {
       name_key(),
+      conditions_key(),
       file_key(
           "map", [](auto& s) -> auto& { return s.map; },
           "The map file (replan text map, PBM or MovingAI .map), relative to this file. Unset, there is no map to run.",
@@ -228,6 +251,25 @@ std::vector<ScenarioKey> make_scenario_keys() {
           "work_per_tick", Sign::positive, [](auto& s) -> auto& { return s.work_per_tick; },
           "Work units per tick in work mode, one per collision check or look-up: about what a thesis-era machine did "
           "in a 50 ms tick, and enough for the RRT-Connect variant to connect map 1 in a few ticks."),
+      number_key(
+          "work.collision_check", Sign::non_negative, [](auto& s) -> auto& { return s.work_weights.collision_check; },
+          "Work units a collision check costs in itself: 1 today, 0 under the thesis's conditions, where its "
+          "primitive work is what costs."),
+      number_key(
+          "work.cell_walked", Sign::non_negative, [](auto& s) -> auto& { return s.work_weights.cell_walked; },
+          "Work units per grid cell a collision check reads (static and moving grids): 0 today; under the thesis's "
+          "conditions the fitted microseconds of its machine (thesis-cost-fit.md)."),
+      number_key(
+          "work.rectangle_tested", Sign::non_negative, [](auto& s) -> auto& { return s.work_weights.rectangle_tested; },
+          "Work units per rectangle (static or moving) a collision check tests: 0 today; fitted under the thesis's "
+          "conditions."),
+      number_key(
+          "work.lookup", Sign::non_negative, [](auto& s) -> auto& { return s.work_weights.lookup; },
+          "Work units a nearest-neighbour look-up costs in itself: 1 today, 0 under the thesis's conditions."),
+      number_key(
+          "work.point_visited", Sign::non_negative, [](auto& s) -> auto& { return s.work_weights.point_visited; },
+          "Work units per stored point whose distance a look-up computes: 0 today; fitted under the thesis's "
+          "conditions."),
       number_key(
           "wall_seconds_per_tick", Sign::positive, [](auto& s) -> auto& { return s.wall_seconds_per_tick; },
           "Real seconds of planning per tick in wall-clock mode: the tick itself. At most 10^6, far below where "

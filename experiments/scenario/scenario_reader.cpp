@@ -11,6 +11,7 @@
 #include <string_view>
 #include <utility>
 
+#include "experiments/scenario/conditions.h"
 #include "experiments/scenario/scenario_checks.h"
 #include "experiments/scenario/scenario_error.h"
 #include "experiments/scenario/scenario_keys.h"
@@ -43,6 +44,8 @@ std::string describe(const toml::node& node) {
   }
 }
 
+constexpr std::string_view conditions_key_name = "conditions";
+
 // Names the key and, for a likely typo, the key meant.
 std::string unknown_key(std::string_view name) {
   std::vector<std::string> key_names;
@@ -74,11 +77,13 @@ struct Sweep {
 
 class ScenarioFileReader {
  public:
-  explicit ScenarioFileReader(const fs::path& file) : file_(file), directory_(file.parent_path()) {}
+  ScenarioFileReader(const fs::path& file, std::optional<Conditions> conditions)
+      : file_(file), directory_(file.parent_path()), conditions_(conditions) {}
 
   std::vector<Scenario> read() {
     const toml::table root = parse();
     Scenario scenario;
+    if (conditions_) apply_conditions(scenario, *conditions_);
     scenario.source = file_;
     scenario.name = file_.stem().string();
     std::vector<Entry> entries;
@@ -95,6 +100,8 @@ class ScenarioFileReader {
     // toml++ keeps a table's keys sorted by name; applying them in file order makes the
     // first problem reported the first one in the file.
     std::ranges::stable_sort(entries, {}, &Entry::line);
+    // The preset first, wherever the file puts it: the file's own keys override it.
+    std::ranges::stable_partition(entries, [](const Entry& entry) { return entry.name == conditions_key_name; });
     for (const Entry& entry : entries) set(scenario, entry);
     if (!sweep) {
       check_conflicts(scenario);
@@ -205,6 +212,17 @@ class ScenarioFileReader {
     if (const auto set = lines_.find(sweep.key->name); set != lines_.end()) {
       fail(sweep.key_line, key_name + " is swept here and also set on line " + std::to_string(set->second));
     }
+    if (key_name == conditions_key_name) {
+      // A swept preset is applied after the file's keys and would undo the preset keys it sets.
+      for (const std::string_view preset_key :
+           {"robot_speed", "work_per_tick", "work.collision_check", "work.cell_walked", "work.rectangle_tested",
+            "work.lookup", "work.point_visited"}) {
+        if (const auto set = lines_.find(preset_key); set != lines_.end()) {
+          fail(sweep.key_line, key_name + " is swept here, which would override " + std::string(preset_key) +
+                                   " set on line " + std::to_string(set->second));
+        }
+      }
+    }
     std::vector<Scenario> scenarios;
     std::set<std::string> suffixes;
     for (const auto& [value, line] : sweep.values) {
@@ -245,11 +263,14 @@ class ScenarioFileReader {
 
   const fs::path& file_;
   fs::path directory_;
+  std::optional<Conditions> conditions_;
   std::map<std::string_view, std::size_t> lines_;  // where each key was set
 };
 
 }  // namespace
 
-std::vector<Scenario> read_scenarios(const fs::path& file) { return ScenarioFileReader(file).read(); }
+std::vector<Scenario> read_scenarios(const fs::path& file, std::optional<Conditions> conditions) {
+  return ScenarioFileReader(file, conditions).read();
+}
 
 }  // namespace replan::experiments

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "experiments/scenario/scenario.h"
@@ -25,7 +26,9 @@ namespace replan::experiments {
 // One scenario, or one per value of a [sweep]. File names in the scenarios are resolved
 // against the scenario file's folder and are checked to exist. Throws ScenarioError naming
 // the file and line of the first problem: bad TOML, an unknown key, a value of the wrong
-// type or out of range, a missing file, keys that contradict each other.
-std::vector<Scenario> read_scenarios(const std::filesystem::path& file);
+// type or out of range, a missing file, keys that contradict each other. `conditions` (an
+// experiment file's) is the preset a file that chooses none runs under; unset, "today".
+std::vector<Scenario> read_scenarios(const std::filesystem::path& file,
+                                     std::optional<Conditions> conditions = std::nullopt);
 
 }  // namespace replan::experiments

@@ -7,6 +7,10 @@ namespace {
 
 std::string optional_number(const std::optional<double>& value) { return value ? number_text(*value) : std::string(); }
 
+std::string optional_count(const std::optional<std::uint64_t>& value) {
+  return value ? std::to_string(*value) : std::string();
+}
+
 std::string boolean(bool value) { return value ? "true" : "false"; }
 
 }  // namespace
@@ -29,7 +33,16 @@ const std::vector<std::string>& run_record_columns() {
                                                 "first_contact_time",
                                                 "min_clearance",
                                                 "ticks",
-                                                "peak_rss_mib"};
+                                                "peak_rss_mib",
+                                                "cells_walked",
+                                                "static_rectangles_tested",
+                                                "moving_rectangles_tested",
+                                                "points_visited"};
+  return columns;
+}
+
+const std::vector<std::string>& primitive_work_columns() {
+  static const std::vector<std::string> columns(run_record_columns().end() - 4, run_record_columns().end());
   return columns;
 }
 
@@ -51,7 +64,11 @@ std::vector<std::string> run_record_values(const RunRecord& record) {
           optional_number(record.first_contact_time),
           optional_number(record.min_clearance),
           std::to_string(record.ticks),
-          optional_number(record.peak_rss_mib)};
+          optional_number(record.peak_rss_mib),
+          optional_count(record.cells_walked),
+          optional_count(record.static_rectangles_tested),
+          optional_count(record.moving_rectangles_tested),
+          optional_count(record.points_visited)};
 }
 
 }  // namespace replan::experiments

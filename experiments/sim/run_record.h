@@ -31,12 +31,21 @@ struct RunRecord {
   // Peak resident memory of the process the run had to itself, MiB; empty without one
   // (`replan run` simulates in its own process, whose memory is not the run's alone).
   std::optional<double> peak_rss_mib;
+  // The primitive work behind C.C. and N.N. (geometry/collision/collision_work.h and
+  // LookupCounter): grid cells read, static and moving rectangles tested, points whose
+  // distance a look-up computed. Empty in the rows of a replan that did not count them.
+  std::optional<std::uint64_t> cells_walked;
+  std::optional<std::uint64_t> static_rectangles_tested;
+  std::optional<std::uint64_t> moving_rectangles_tested;
+  std::optional<std::uint64_t> points_visited;
 
   friend bool operator==(const RunRecord&, const RunRecord&) = default;
 };
 
-// Column names, in order, and the values as text (empty for unmeasured).
+// Column names, in order, and the values as text (empty for unmeasured). The primitive
+// work's columns come last, after peak_rss_mib: runs.csv puts its status between them.
 const std::vector<std::string>& run_record_columns();
+const std::vector<std::string>& primitive_work_columns();
 std::vector<std::string> run_record_values(const RunRecord& record);
 
 }  // namespace replan::experiments

@@ -1,6 +1,7 @@
 #include "experiments/sim/run_record_json.h"
 
 #include <cmath>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
@@ -39,6 +40,14 @@ class RecordObject {
     }
   }
 
+  void add_count(const char* key, const std::optional<std::uint64_t>& value) {
+    if (value) {
+      object_[key] = *value;
+    } else {
+      object_[key] = nullptr;
+    }
+  }
+
   Json finish() && {
     if (!non_finite_.empty()) object_["non_finite"] = std::move(non_finite_);
     return std::move(object_);
@@ -71,6 +80,10 @@ void write_json(const RunRecord& record, std::ostream& out) {
   object.add_number("min_clearance", record.min_clearance);
   object.add("ticks", record.ticks);
   object.add_number("peak_rss_mib", record.peak_rss_mib);
+  object.add_count("cells_walked", record.cells_walked);
+  object.add_count("static_rectangles_tested", record.static_rectangles_tested);
+  object.add_count("moving_rectangles_tested", record.moving_rectangles_tested);
+  object.add_count("points_visited", record.points_visited);
   // Invalid UTF-8 in a name is replaced rather than refused: the record is still worth having.
   out << std::move(object).finish().dump(-1, ' ', false, Json::error_handler_t::replace) << '\n';
 }

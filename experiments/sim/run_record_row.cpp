@@ -36,6 +36,11 @@ class RecordReader {
     return key_only(column) ? 0 : count<Count>(column);
   }
 
+  std::optional<std::uint64_t> optional_count(std::string_view column) const {
+    if (key_only(column) || row_.value(column).empty()) return std::nullopt;
+    return count<std::uint64_t>(column);
+  }
+
   bool boolean(std::string_view column) const {
     if (key_only(column)) return false;
     const std::string& text = row_.value(column);
@@ -106,6 +111,10 @@ RunRecord parse_run_record(const RowText& row, RecordPart part) {
   record.min_clearance = read.optional_number("min_clearance");
   record.ticks = read.measured_count<std::uint64_t>("ticks");
   record.peak_rss_mib = read.optional_number("peak_rss_mib");
+  record.cells_walked = read.optional_count("cells_walked");
+  record.static_rectangles_tested = read.optional_count("static_rectangles_tested");
+  record.moving_rectangles_tested = read.optional_count("moving_rectangles_tested");
+  record.points_visited = read.optional_count("points_visited");
   return record;
 }
 

@@ -84,9 +84,10 @@ RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescript
       const planners::PlanningContext context{world.robot(), goal, world.known(), world.changes(), world.now()};
       const double cpu_before = thread_cpu_seconds();
       const auto wall_before = std::chrono::steady_clock::now();
-      const planners::Budget budget = scenario.clock == ClockMode::work
-                                          ? planners::Budget::of_work(scenario.work_per_tick, world.known(), lookups)
-                                          : planners::Budget::of_wall_clock(wall_budget);
+      const planners::Budget budget =
+          scenario.clock == ClockMode::work
+              ? planners::Budget::of_work(scenario.work_per_tick, world.known(), lookups, scenario.work_weights)
+              : planners::Budget::of_wall_clock(wall_budget);
       planning->plan(context, budget);
       record.planning_cpu_seconds += thread_cpu_seconds() - cpu_before;
       if (outputs.tick_work && scenario.clock == ClockMode::work) outputs.tick_work->push_back(budget.spent());
@@ -133,6 +134,11 @@ RunRecord simulate_run(const Scenario& scenario, const planners::PlannerDescript
   record.success_without_contact = record.success && world.contacts().empty();
   record.collision_checks = world.known().collision_checks();
   record.lookups = lookups.lookups;
+  const geometry::CollisionWork& work = world.known().collision_work();
+  record.cells_walked = work.cells_walked;
+  record.static_rectangles_tested = work.static_rectangles_tested;
+  record.moving_rectangles_tested = work.moving_rectangles_tested;
+  record.points_visited = lookups.points_visited;
   record.restarts = planning->restarts();
   if (std::isfinite(world.min_clearance())) record.min_clearance = world.min_clearance();
 

@@ -44,22 +44,22 @@ bool CollisionChecker::is_inside_free_bounds(Point p) const {
 
 bool CollisionChecker::is_free(Point p, ObstacleScope scope) const {
   ++collision_checks_;
-  return is_inside_free_bounds(p) && static_index_.is_free(p) &&
-         (scope == ObstacleScope::static_only || moving_.is_free(p));
+  return is_inside_free_bounds(p) && static_index_.is_free(p, work_) &&
+         (scope == ObstacleScope::static_only || moving_.is_free(p, work_));
 }
 
 bool CollisionChecker::is_free(const Segment& s, ObstacleScope scope) const {
   ++collision_checks_;
   // The free bounds are convex, so both ends inside means the whole segment is.
-  return is_inside_free_bounds(s.source) && is_inside_free_bounds(s.target) && static_index_.is_free(s) &&
-         (scope == ObstacleScope::static_only || moving_.is_free(s));
+  return is_inside_free_bounds(s.source) && is_inside_free_bounds(s.target) && static_index_.is_free(s, work_) &&
+         (scope == ObstacleScope::static_only || moving_.is_free(s, work_));
 }
 
 std::optional<Contact> CollisionChecker::first_contact(const Segment& s, ObstacleScope scope) const {
   ++collision_checks_;
-  std::optional<Contact> first = static_index_.first_contact(s);
+  std::optional<Contact> first = static_index_.first_contact(s, work_);
   if (scope == ObstacleScope::static_and_moving) {
-    if (const auto moving = moving_.first_contact(s)) keep_first(first, *moving);
+    if (const auto moving = moving_.first_contact(s, work_)) keep_first(first, *moving);
   }
   if (!is_inside_free_bounds(s.source) || !is_inside_free_bounds(s.target)) {
     const double t = is_inside_free_bounds(s.source) ? exit_parameter(s, free_bounds_) : 0.0;

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "geometry/collision/collision_work.h"
 #include "geometry/collision/moving_obstacle_set.h"
 #include "geometry/collision/static_obstacle_index.h"
 #include "geometry/exact/contact.h"
@@ -44,7 +45,12 @@ class CollisionChecker {
   std::optional<Contact> first_contact(const Segment& s, ObstacleScope scope = ObstacleScope::static_and_moving) const;
 
   std::uint64_t collision_checks() const { return collision_checks_; }
-  void reset_collision_checks() { collision_checks_ = 0; }
+  void reset_collision_checks() {
+    collision_checks_ = 0;
+    work_ = {};
+  }
+  // What the queries counted by collision_checks() did (collision_work.h).
+  const CollisionWork& collision_work() const { return work_; }
 
   double robot_half_size() const { return robot_half_size_; }
   const Box& map_bounds() const { return map_bounds_; }
@@ -62,6 +68,7 @@ class CollisionChecker {
   StaticObstacleIndex static_index_;
   MovingObstacleSet moving_;
   mutable std::uint64_t collision_checks_ = 0;
+  mutable CollisionWork work_;
 };
 
 }  // namespace replan::geometry

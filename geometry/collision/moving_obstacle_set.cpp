@@ -54,29 +54,39 @@ void MovingObstacleSet::erase(ObstacleId id) {
   }
 }
 
-bool MovingObstacleSet::is_free(Point p) const {
-  const auto& slots = cells_[grid_.cell_index(p)];
-  return std::none_of(slots.begin(), slots.end(), [&](std::uint32_t slot) { return contains(boxes_[slot].box, p); });
+bool MovingObstacleSet::is_free(Point p, CollisionWork& work) const {
+  ++work.cells_walked;
+  for (const std::uint32_t slot : cells_[grid_.cell_index(p)]) {
+    ++work.moving_rectangles_tested;
+    if (contains(boxes_[slot].box, p)) return false;
+  }
+  return true;
 }
 
-bool MovingObstacleSet::is_free(const Segment& s) const {
+bool MovingObstacleSet::is_free(const Segment& s, CollisionWork& work) const {
   if (boxes_.empty()) return true;  // static maps: no walk over empty cells
   return !grid_.walk(
       s,
       [&](std::size_t cell) {
-        return std::any_of(cells_[cell].begin(), cells_[cell].end(),
-                           [&](std::uint32_t slot) { return exact::segment_meets_box(s, boxes_[slot].box); });
+        ++work.cells_walked;
+        for (const std::uint32_t slot : cells_[cell]) {
+          ++work.moving_rectangles_tested;
+          if (exact::segment_meets_box(s, boxes_[slot].box)) return true;
+        }
+        return false;
       },
       [](double) { return false; });
 }
 
-std::optional<Contact> MovingObstacleSet::first_contact(const Segment& s) const {
+std::optional<Contact> MovingObstacleSet::first_contact(const Segment& s, CollisionWork& work) const {
   // An obstacle in several cells is met more than once; keep_first makes that harmless.
   std::optional<Contact> first;
   if (boxes_.empty()) return first;
   grid_.walk(
       s,
       [&](std::size_t cell) {
+        ++work.cells_walked;
+        work.moving_rectangles_tested += cells_[cell].size();
         for (const std::uint32_t slot : cells_[cell]) {
           const IndexedBox& b = boxes_[slot];
           if (!exact::segment_meets_box(s, b.box)) continue;

@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "geometry/collision/collision_work.h"
 #include "geometry/collision/static_obstacle_index.h"
 #include "geometry/collision/uniform_grid.h"
 #include "geometry/exact/contact.h"
@@ -27,10 +28,11 @@ class MovingObstacleSet {
   // In the order they were first set (planners iterate it).
   const std::vector<IndexedBox>& boxes() const { return boxes_; }
 
-  bool is_free(Point p) const;
-  bool is_free(const Segment& s) const;
+  // The queries add the cells they read and the squares they test to `work`.
+  bool is_free(Point p, CollisionWork& work) const;
+  bool is_free(const Segment& s, CollisionWork& work) const;
   // The box met first: least entry parameter, ties to the least id.
-  std::optional<Contact> first_contact(const Segment& s) const;
+  std::optional<Contact> first_contact(const Segment& s, CollisionWork& work) const;
 
  private:
   void file(std::uint32_t slot);

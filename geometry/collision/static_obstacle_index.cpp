@@ -15,21 +15,26 @@ void StaticObstacleIndex::insert(ObstacleId id, const Box& box) {
   grid_.for_each_cell(grid_.cells_of(box), [&](std::size_t cell) { cells_[cell].push_back({box, id}); });
 }
 
-bool StaticObstacleIndex::is_free(Point p) const {
-  const auto& candidates = cells_[grid_.cell_index(p)];
-  return std::none_of(candidates.begin(), candidates.end(),
-                      [p](const IndexedBox& candidate) { return contains(candidate.box, p); });
+bool StaticObstacleIndex::is_free(Point p, CollisionWork& work) const {
+  ++work.cells_walked;
+  for (const IndexedBox& candidate : cells_[grid_.cell_index(p)]) {
+    ++work.static_rectangles_tested;
+    if (contains(candidate.box, p)) return false;
+  }
+  return true;
 }
 
-bool StaticObstacleIndex::is_free(const Segment& s) const {
-  return !visit_candidates(s, [&](const IndexedBox& candidate) { return exact::segment_meets_box(s, candidate.box); });
+bool StaticObstacleIndex::is_free(const Segment& s, CollisionWork& work) const {
+  return !walk_counted(
+      s, work, [&](const IndexedBox& candidate) { return exact::segment_meets_box(s, candidate.box); },
+      [](double) { return false; });
 }
 
-std::optional<Contact> StaticObstacleIndex::first_contact(const Segment& s) const {
+std::optional<Contact> StaticObstacleIndex::first_contact(const Segment& s, CollisionWork& work) const {
   const Box extent = bounding_box(s);
   std::optional<Contact> first;
-  walk_candidates(
-      s,
+  walk_counted(
+      s, work,
       [&](const IndexedBox& candidate) {
         if (!overlaps(extent, candidate.box)) return false;
         // Ordering only: a box whose rounded entry is clearly after the best one so far cannot

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "geometry/collision/collision_work.h"
 #include "geometry/collision/uniform_grid.h"
 #include "geometry/exact/box_ops.h"
 #include "geometry/exact/contact.h"
@@ -28,10 +29,11 @@ class StaticObstacleIndex {
   std::size_t size() const { return boxes_.size(); }
   const std::vector<IndexedBox>& boxes() const { return boxes_; }
 
-  bool is_free(Point p) const;
-  bool is_free(const Segment& s) const;
+  // The queries add the cells they read and the rectangles they test to `work`.
+  bool is_free(Point p, CollisionWork& work) const;
+  bool is_free(const Segment& s, CollisionWork& work) const;
   // The box met first going from the source: least entry parameter, ties to the least id.
-  std::optional<Contact> first_contact(const Segment& s) const;
+  std::optional<Contact> first_contact(const Segment& s, CollisionWork& work) const;
 
   // Calls `visit(const IndexedBox&)` for every box filed in a cell the segment may cross,
   // a box possibly more than once, until `visit` returns true. Returns whether it stopped.
@@ -48,6 +50,22 @@ class StaticObstacleIndex {
   bool walk_candidates(const Segment& s, Visitor&& visit, CellDone&& cell_done) const;
 
  private:
+  // walk_candidates, adding each cell and each candidate offered to `work`.
+  template <class Visitor, class CellDone>
+  bool walk_counted(const Segment& s, CollisionWork& work, Visitor&& visit, CellDone&& cell_done) const {
+    return grid_.walk(
+        s,
+        [&](std::size_t cell) {
+          ++work.cells_walked;
+          for (const IndexedBox& candidate : cells_[cell]) {
+            ++work.static_rectangles_tested;
+            if (visit(candidate)) return true;
+          }
+          return false;
+        },
+        cell_done);
+  }
+
   UniformGrid grid_;
   std::vector<IndexedBox> boxes_;
   std::vector<std::vector<IndexedBox>> cells_;  // copies, so a scan reads one array

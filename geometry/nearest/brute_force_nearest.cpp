@@ -29,13 +29,13 @@ void BruteForceNearest::clear() {
 
 std::optional<std::size_t> BruteForceNearest::find_nearest(Point query) const {
   NearestCandidate best;
-  points_.scan_nearest(0, points_.size(), query, best);
+  points_.scan_nearest(0, points_.size(), query, best, counter().points_visited);
   if (!best.found) return std::nullopt;
   return best.id;
 }
 
 void BruteForceNearest::find_within_radius(Point query, double radius, std::vector<std::size_t>& out) const {
-  points_.scan_within(0, points_.size(), query, radius * radius, out);
+  points_.scan_within(0, points_.size(), query, radius * radius, out, counter().points_visited);
 }
 
 }  // namespace replan::geometry

@@ -70,11 +70,13 @@ class PointColumns {
     ids_.clear();
   }
 
-  // Offers the points in slots [begin, end) to `best`.
-  void scan_nearest(std::size_t begin, std::size_t end, Point query, NearestCandidate& best) const;
-  // Appends the ids of the points in slots [begin, end) at squared distance <= bound.
-  void scan_within(std::size_t begin, std::size_t end, Point query, double squared_bound,
-                   std::vector<std::size_t>& out) const;
+  // Offers the points in slots [begin, end) to `best`; adds them to `visited`.
+  void scan_nearest(std::size_t begin, std::size_t end, Point query, NearestCandidate& best,
+                    std::uint64_t& visited) const;
+  // Appends the ids of the points in slots [begin, end) at squared distance <= bound; adds
+  // them to `visited`.
+  void scan_within(std::size_t begin, std::size_t end, Point query, double squared_bound, std::vector<std::size_t>& out,
+                   std::uint64_t& visited) const;
 
  private:
   // Most blocks hold nothing as close as the bound; a branch-free pass the compiler
@@ -104,7 +106,9 @@ class PointColumns {
 };
 
 // Defined here so the trees' leaf scans inline.
-inline void PointColumns::scan_nearest(std::size_t begin, std::size_t end, Point query, NearestCandidate& best) const {
+inline void PointColumns::scan_nearest(std::size_t begin, std::size_t end, Point query, NearestCandidate& best,
+                                       std::uint64_t& visited) const {
+  visited += end - begin;
   for (std::size_t block = begin; block < end; block += block_size) {
     const std::size_t block_end = std::min(end, block + block_size);
     if (!any_within(block, block_end, query, best.squared_distance)) continue;
@@ -115,7 +119,8 @@ inline void PointColumns::scan_nearest(std::size_t begin, std::size_t end, Point
 }
 
 inline void PointColumns::scan_within(std::size_t begin, std::size_t end, Point query, double squared_bound,
-                                      std::vector<std::size_t>& out) const {
+                                      std::vector<std::size_t>& out, std::uint64_t& visited) const {
+  visited += end - begin;
   for (std::size_t block = begin; block < end; block += block_size) {
     const std::size_t block_end = std::min(end, block + block_size);
     if (!any_within(block, block_end, query, squared_bound)) continue;

@@ -162,9 +162,10 @@ double BucketGridNearest::gap(double query, const std::vector<double>& bounds, s
 }
 
 void BucketGridNearest::scan_nearest_cell(std::size_t column, std::size_t row, double gap_x, double gap_y, Point query,
-                                          NearestCandidate& best) const {
+                                          NearestCandidate& best, std::uint64_t& visited) const {
   if (squared(gap_x) + squared(gap_y) > best.squared_distance) return;
   for (std::uint32_t slot = cell_heads_[row * columns_ + column]; slot != none; slot = next_in_cell_[slot]) {
+    ++visited;
     const double dx = xs_[slot] - query.x;
     const double dy = ys_[slot] - query.y;
     best.offer(dx * dx + dy * dy, ids_[slot]);
@@ -182,7 +183,8 @@ std::optional<std::size_t> BucketGridNearest::find_nearest(Point query) const {
   const std::size_t query_row = band_of(query.y, row_bounds_, origin_y_, cell_width_);
   NearestCandidate best;
   std::size_t column_min = query_column, column_max = query_column, row_min = query_row, row_max = query_row;
-  scan_nearest_cell(query_column, query_row, 0, 0, query, best);
+  std::uint64_t& visited = counter().points_visited;
+  scan_nearest_cell(query_column, query_row, 0, 0, query, best, visited);
   const auto column_gap = [&](std::size_t column) { return gap(query.x, column_bounds_, column, query_column); };
   const auto row_gap = [&](std::size_t row) { return gap(query.y, row_bounds_, row, query_row); };
   while (true) {
@@ -199,12 +201,12 @@ std::optional<std::size_t> BucketGridNearest::find_nearest(Point query) const {
     if (side < 2) {
       const std::size_t column = side == 0 ? --column_min : ++column_max;
       for (std::size_t row = row_min; row <= row_max; ++row) {
-        scan_nearest_cell(column, row, gaps[side], row_gap(row), query, best);
+        scan_nearest_cell(column, row, gaps[side], row_gap(row), query, best, visited);
       }
     } else {
       const std::size_t row = side == 2 ? --row_min : ++row_max;
       for (std::size_t column = column_min; column <= column_max; ++column) {
-        scan_nearest_cell(column, row, column_gap(column), gaps[side], query, best);
+        scan_nearest_cell(column, row, column_gap(column), gaps[side], query, best, visited);
       }
     }
   }
@@ -227,6 +229,7 @@ void BucketGridNearest::find_within_radius(Point query, double radius, std::vect
     for (std::size_t column = column_min; column <= column_max; ++column) {
       if (squared(column_gap(column)) + squared(gap_y) > squared_radius) continue;
       for (std::uint32_t slot = cell_heads_[row * columns_ + column]; slot != none; slot = next_in_cell_[slot]) {
+        ++counter().points_visited;
         const double dx = xs_[slot] - query.x;
         const double dy = ys_[slot] - query.y;
         if (dx * dx + dy * dy <= squared_radius) out.push_back(ids_[slot]);

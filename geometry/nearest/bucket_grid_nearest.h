@@ -59,9 +59,10 @@ class BucketGridNearest final : public NearestNeighbors {
   // The computed gap from the query to a column's (or row's) points along its axis: a
   // lower bound, 0 for the query's own band.
   static double gap(double query, const std::vector<double>& boundaries, std::size_t band, std::size_t query_band);
-  // Offers the points of the cell to `best` unless the cell's gap rules them all out.
+  // Offers the points of the cell to `best` unless the cell's gap rules them all out,
+  // adding those it offers to `visited`.
   void scan_nearest_cell(std::size_t column, std::size_t row, double gap_x, double gap_y, Point query,
-                         NearestCandidate& best) const;
+                         NearestCandidate& best, std::uint64_t& visited) const;
 
   // Slots are dense; a removal moves the last slot into the hole.
   std::vector<double> xs_, ys_;

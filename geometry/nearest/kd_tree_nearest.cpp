@@ -8,6 +8,7 @@
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/property_map.h>
 
+#include <cstdint>
 #include <iterator>
 #include <stdexcept>
 #include <unordered_map>
@@ -24,8 +25,42 @@ using PointTraits = CGAL::Search_traits_2<kernel::Kernel>;
 using Traits = CGAL::Search_traits_adapter<Item, ItemPoint, PointTraits>;
 using Distance = CGAL::Distance_adapter<Item, ItemPoint, CGAL::Euclidean_distance<PointTraits>>;
 using Tree = CGAL::Kd_tree<Traits>;
-using IncrementalSearch = CGAL::Orthogonal_incremental_neighbor_search<Traits, Distance>;
 using Disc = CGAL::Fuzzy_sphere<Traits>;
+
+// CGAL's distance and disc, counting the points whose distance a search computes (the
+// look-up's points visited); the searches copy them, so they count through a pointer.
+class CountingDistance : public Distance {
+ public:
+  explicit CountingDistance(std::uint64_t& visited) : visited_(&visited) {}
+  using Distance::transformed_distance;
+  double transformed_distance(const Query_item& query, const Item& item) const {
+    ++*visited_;
+    return Distance::transformed_distance(query, item);
+  }
+
+ private:
+  std::uint64_t* visited_;
+};
+
+class CountingDisc : public Disc {
+ public:
+  CountingDisc(const kernel::Point_2& centre, double radius, std::uint64_t& visited)
+      : Disc(centre, radius), visited_(&visited) {}
+  bool contains(const Item& item) const {
+    ++*visited_;
+    return Disc::contains(item);
+  }
+  template <class CoordinateIterator>
+  bool contains_point_given_as_coordinates(CoordinateIterator begin, CoordinateIterator end) const {
+    ++*visited_;
+    return Disc::contains_point_given_as_coordinates(begin, end);
+  }
+
+ private:
+  std::uint64_t* visited_;
+};
+
+using IncrementalSearch = CGAL::Orthogonal_incremental_neighbor_search<Traits, CountingDistance>;
 
 }  // namespace
 
@@ -69,7 +104,8 @@ std::optional<std::size_t> KdTreeNearest::find_nearest(Point query) const {
   if (impl_->point_by_id.empty()) return std::nullopt;  // CGAL cannot build an empty tree
   // Transformed distances are squared distances, computed as dx * dx + dy * dy like the
   // other indices, and come out in ascending order.
-  const IncrementalSearch search(impl_->tree, kernel::to_cgal(query));
+  const IncrementalSearch search(impl_->tree, kernel::to_cgal(query), 0.0, true,
+                                 CountingDistance(counter().points_visited));
   auto it = search.begin();
   const double nearest_squared_distance = it->second;
   std::size_t nearest_id = it->first.second;
@@ -82,7 +118,7 @@ std::optional<std::size_t> KdTreeNearest::find_nearest(Point query) const {
 void KdTreeNearest::find_within_radius(Point query, double radius, std::vector<std::size_t>& out) const {
   if (impl_->point_by_id.empty()) return;
   std::vector<Item> items;
-  impl_->tree.search(std::back_inserter(items), Disc(kernel::to_cgal(query), radius));
+  impl_->tree.search(std::back_inserter(items), CountingDisc(kernel::to_cgal(query), radius, counter().points_visited));
   for (const Item& item : items) out.push_back(item.second);
 }
 

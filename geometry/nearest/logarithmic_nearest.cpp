@@ -80,11 +80,11 @@ StaticKdTree::CellGap StaticKdTree::gap_to_bounds(Point query) const {
           std::max({bounds_.min.y - query.y, 0.0, query.y - bounds_.max.y})};
 }
 
-void StaticKdTree::nearest(Point query, NearestCandidate& best) const {
+void StaticKdTree::nearest(Point query, NearestCandidate& best, std::uint64_t& visited) const {
   if (empty()) return;
   const CellGap gap = gap_to_bounds(query);
   if (gap.squared() > best.squared_distance) return;
-  nearest_in(0, 0, points_.size(), query, gap, best);
+  nearest_in(0, 0, points_.size(), query, gap, best, visited);
 }
 
 // Lower slots hold coordinates <= the split value and upper slots >= it, so every point of
@@ -95,9 +95,9 @@ void StaticKdTree::nearest(Point query, NearestCandidate& best) const {
 // win) is never pruned. The gap is recomputed from its two components rather than
 // updated by subtraction, which could round it too high.
 void StaticKdTree::nearest_in(std::size_t node, std::size_t begin, std::size_t end, Point query, CellGap gap,
-                              NearestCandidate& best) const {
+                              NearestCandidate& best, std::uint64_t& visited) const {
   if (end - begin <= leaf_size) {
-    points_.scan_nearest(begin, end, query, best);
+    points_.scan_nearest(begin, end, query, best, visited);
     return;
   }
   const std::size_t middle = begin + (end - begin) / 2;
@@ -106,30 +106,31 @@ void StaticKdTree::nearest_in(std::size_t node, std::size_t begin, std::size_t e
   CellGap far_gap = gap;
   (split.axis == 0 ? far_gap.x : far_gap.y) = offset;
   if (offset < 0) {
-    nearest_in(2 * node + 1, begin, middle, query, gap, best);
+    nearest_in(2 * node + 1, begin, middle, query, gap, best, visited);
     if (far_gap.squared() <= best.squared_distance) {
-      nearest_in(2 * node + 2, middle, end, query, far_gap, best);
+      nearest_in(2 * node + 2, middle, end, query, far_gap, best, visited);
     }
   } else {
-    nearest_in(2 * node + 2, middle, end, query, gap, best);
+    nearest_in(2 * node + 2, middle, end, query, gap, best, visited);
     if (far_gap.squared() <= best.squared_distance) {
-      nearest_in(2 * node + 1, begin, middle, query, far_gap, best);
+      nearest_in(2 * node + 1, begin, middle, query, far_gap, best, visited);
     }
   }
 }
 
-void StaticKdTree::within(Point query, double squared_radius, std::vector<std::size_t>& out) const {
+void StaticKdTree::within(Point query, double squared_radius, std::vector<std::size_t>& out,
+                          std::uint64_t& visited) const {
   if (empty()) return;
   const CellGap gap = gap_to_bounds(query);
   if (gap.squared() > squared_radius) return;
-  within_in(0, 0, points_.size(), query, squared_radius, gap, out);
+  within_in(0, 0, points_.size(), query, squared_radius, gap, out, visited);
 }
 
 // Pruned like nearest_in(), against the radius.
 void StaticKdTree::within_in(std::size_t node, std::size_t begin, std::size_t end, Point query, double squared_radius,
-                             CellGap gap, std::vector<std::size_t>& out) const {
+                             CellGap gap, std::vector<std::size_t>& out, std::uint64_t& visited) const {
   if (end - begin <= leaf_size) {
-    points_.scan_within(begin, end, query, squared_radius, out);
+    points_.scan_within(begin, end, query, squared_radius, out, visited);
     return;
   }
   const std::size_t middle = begin + (end - begin) / 2;
@@ -139,10 +140,10 @@ void StaticKdTree::within_in(std::size_t node, std::size_t begin, std::size_t en
   (split.axis == 0 ? far_gap.x : far_gap.y) = offset;
   const bool far_reached = far_gap.squared() <= squared_radius;
   if (offset < 0 || far_reached) {
-    within_in(2 * node + 1, begin, middle, query, squared_radius, offset < 0 ? gap : far_gap, out);
+    within_in(2 * node + 1, begin, middle, query, squared_radius, offset < 0 ? gap : far_gap, out, visited);
   }
   if (offset >= 0 || far_reached) {
-    within_in(2 * node + 2, middle, end, query, squared_radius, offset >= 0 ? gap : far_gap, out);
+    within_in(2 * node + 2, middle, end, query, squared_radius, offset >= 0 ? gap : far_gap, out, visited);
   }
 }
 
@@ -200,16 +201,18 @@ std::optional<std::size_t> LogarithmicNearest::find_nearest(Point query) const {
   NearestCandidate best;
   // The largest trees most likely hold the answer; the bound they give prunes the rest,
   // and lets the buffer's vectorised pass skip its blocks.
-  for (auto level = levels_.rbegin(); level != levels_.rend(); ++level) level->nearest(query, best);
-  buffer_.scan_nearest(0, buffer_.size(), query, best);
+  std::uint64_t& visited = counter().points_visited;
+  for (auto level = levels_.rbegin(); level != levels_.rend(); ++level) level->nearest(query, best, visited);
+  buffer_.scan_nearest(0, buffer_.size(), query, best, visited);
   if (!best.found) return std::nullopt;
   return best.id;
 }
 
 void LogarithmicNearest::find_within_radius(Point query, double radius, std::vector<std::size_t>& out) const {
   const double squared_radius = radius * radius;
-  buffer_.scan_within(0, buffer_.size(), query, squared_radius, out);
-  for (const StaticKdTree& tree : levels_) tree.within(query, squared_radius, out);
+  std::uint64_t& visited = counter().points_visited;
+  buffer_.scan_within(0, buffer_.size(), query, squared_radius, out, visited);
+  for (const StaticKdTree& tree : levels_) tree.within(query, squared_radius, out, visited);
 }
 
 // The binary counter's carry: the full buffer and levels 0 .. j-1 become level j.

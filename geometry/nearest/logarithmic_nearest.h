@@ -53,8 +53,9 @@ class StaticKdTree {
   // Appends the points that are not tombstones.
   void append_live_entries(std::vector<Entry>& out) const;
 
-  void nearest(Point query, NearestCandidate& best) const;
-  void within(Point query, double squared_radius, std::vector<std::size_t>& out) const;
+  // Both add the points whose distance they computed to `visited`.
+  void nearest(Point query, NearestCandidate& best, std::uint64_t& visited) const;
+  void within(Point query, double squared_radius, std::vector<std::size_t>& out, std::uint64_t& visited) const;
 
  private:
   struct Split {
@@ -71,9 +72,9 @@ class StaticKdTree {
 
   void build_node(std::size_t node, std::span<Entry> entries);
   void nearest_in(std::size_t node, std::size_t begin, std::size_t end, Point query, CellGap gap,
-                  NearestCandidate& best) const;
+                  NearestCandidate& best, std::uint64_t& visited) const;
   void within_in(std::size_t node, std::size_t begin, std::size_t end, Point query, double squared_radius, CellGap gap,
-                 std::vector<std::size_t>& out) const;
+                 std::vector<std::size_t>& out, std::uint64_t& visited) const;
   CellGap gap_to_bounds(Point query) const;
 
   PointColumns points_;

@@ -25,6 +25,9 @@ namespace replan::geometry {
 // all the same counter and reads one total; the counter must outlive its indices.
 struct LookupCounter {
   std::uint64_t lookups = 0;
+  // The primitive work behind them: stored points whose distance to the query a look-up
+  // computed (a vectorised pass over a block counts each point of it).
+  std::uint64_t points_visited = 0;
 };
 
 class NearestNeighbors {

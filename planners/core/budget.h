@@ -14,11 +14,16 @@
 
 namespace replan::planners {
 
-// Collision checks and look-ups cost about the same in replan (~0.1-1 us each on the
-// thesis's maps), so both weigh one unit.
+// What each counted thing weighs. Today's weights: collision checks and look-ups cost about
+// the same in replan (~0.1-1 us each on the thesis's maps), so both weigh one unit and their
+// primitive work nothing. The thesis's conditions (experiments/scenario/conditions.h) weigh
+// the primitive work instead: cells walked, rectangles tested, points visited.
 struct WorkWeights {
   double collision_check = 1;
   double lookup = 1;
+  double cell_walked = 0;
+  double rectangle_tested = 0;  // static and moving alike
+  double point_visited = 0;
 };
 
 class Budget {
@@ -43,6 +48,8 @@ class Budget {
   const geometry::LookupCounter* lookups_ = nullptr;
   std::uint64_t checks_at_start_ = 0;
   std::uint64_t lookups_at_start_ = 0;
+  geometry::CollisionWork work_at_start_;
+  std::uint64_t points_at_start_ = 0;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point deadline_;
 };

@@ -51,8 +51,11 @@ void SegmentGridCertified(benchmark::State& state) {
   const auto segments = rrt_segments();
   const CollisionChecker checker =
       make_collision_checker(map_2(), HiddenObstacles::included, static_cast<double>(state.range(0)));
+  CollisionWork work;
   std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(checker.static_obstacles().is_free(segments[i++ % segments.size()]));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(checker.static_obstacles().is_free(segments[i++ % segments.size()], work));
+  }
 }
 BENCHMARK(SegmentGridCertified)->Arg(8)->Arg(16)->Arg(32)->Arg(64);
 

@@ -84,17 +84,19 @@ struct MovingWorld {
 void ScalingMovingIsFree(benchmark::State& state) {
   const MovingWorld world(static_cast<std::size_t>(state.range(0)), state.range(1) != 0);
   const auto segments = rrt_segments(world.checker.map_bounds());
+  CollisionWork work;
   std::size_t i = 0;
   for (auto _ : state)
-    benchmark::DoNotOptimize(world.checker.moving_obstacles().is_free(segments[i++ % segments.size()]));
+    benchmark::DoNotOptimize(world.checker.moving_obstacles().is_free(segments[i++ % segments.size()], work));
 }
 
 void ScalingMovingFirstContact(benchmark::State& state) {
   const MovingWorld world(static_cast<std::size_t>(state.range(0)), state.range(1) != 0);
   const auto segments = rrt_segments(world.checker.map_bounds());
+  CollisionWork work;
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(world.checker.moving_obstacles().first_contact(segments[i++ % segments.size()]));
+    benchmark::DoNotOptimize(world.checker.moving_obstacles().first_contact(segments[i++ % segments.size()], work));
   }
 }
 

@@ -177,6 +177,12 @@ TEST_CASE("every key lands in its own field", "[scenario]") {
   CHECK(scenario.tick_seconds == 0.1);
   CHECK(scenario.clock == ClockMode::wall_clock);
   CHECK(scenario.work_per_tick == 5000);
+  CHECK(scenario.conditions == Conditions::thesis);
+  CHECK(scenario.work_weights.collision_check == 0.5);
+  CHECK(scenario.work_weights.cell_walked == 2);
+  CHECK(scenario.work_weights.rectangle_tested == 3);
+  CHECK(scenario.work_weights.lookup == 4);
+  CHECK(scenario.work_weights.point_visited == 5);
   CHECK(scenario.wall_seconds_per_tick == 0.02);
   CHECK(scenario.cutoff_seconds == 60);
   CHECK(scenario.contact == ContactRule::stop);
@@ -195,14 +201,14 @@ TEST_CASE("every key lands in its own field", "[scenario]") {
   const auto& multi_stage = scenario.planner_parameters.at("multi-stage");
   REQUIRE(multi_stage.size() == 2);
   CHECK(std::get<std::int64_t>(multi_stage.at("restart_seconds").value) == 1);
-  CHECK(multi_stage.at("restart_seconds").line == 28);
+  CHECK(multi_stage.at("restart_seconds").line == 30);
   CHECK(std::get<bool>(multi_stage.at("verbose").value));
-  CHECK(multi_stage.at("verbose").line == 29);
+  CHECK(multi_stage.at("verbose").line == 31);
   const auto& drrt = scenario.planner_parameters.at("drrt");
   CHECK(std::get<double>(drrt.at("waypoint_probability").value) == 0.4);
-  CHECK(drrt.at("waypoint_probability").line == 32);
+  CHECK(drrt.at("waypoint_probability").line == 34);
   CHECK(std::get<std::string>(drrt.at("variant").value) == "adv");
-  CHECK(drrt.at("variant").line == 33);
+  CHECK(drrt.at("variant").line == 35);
   // Every key differs from its default, so each key was checked above.
   const std::vector<std::string> read = key_values(scenario);
   const std::vector<std::string> defaults = key_values(Scenario{});

@@ -32,12 +32,13 @@ Disagreements compare(const CollisionChecker& checker, const std::vector<ExactBo
       if (entry && (!first_entry || *entry < *first_entry)) first_entry = entry;
     }
     const MovingObstacleSet& moving = checker.moving_obstacles();
-    if (moving.is_free(s) != !first_entry) ++wrong.segments;
+    CollisionWork work;
+    if (moving.is_free(s, work) != !first_entry) ++wrong.segments;
     const bool point_free = std::none_of(boxes.begin(), boxes.end(), [&](const ExactBox& b) {
       return replan::testing::exact_entry({s.source, s.source}, b).has_value();
     });
-    if (moving.is_free(s.source) != point_free) ++wrong.points;
-    const auto contact = moving.first_contact(s);
+    if (moving.is_free(s.source, work) != point_free) ++wrong.points;
+    const auto contact = moving.first_contact(s, work);
     if (contact.has_value() != first_entry.has_value()) {
       ++wrong.contacts;
     } else if (contact) {
