@@ -85,6 +85,13 @@ void write_report(const ReportOptions& options) {
   if (with_today_claims) {
     dictionary.push_back({"today-claims.csv", today_claims_file_description, &claims_file_dictionary()});
   }
+  CostFit cost_fit;
+  if (!options.thesis_reference.empty() && fs::exists(options.thesis_reference / "thesis.csv")) {
+    cost_fit = fit_thesis_costs(runs, ThesisReference(options.thesis_reference));
+  }
+  if (!cost_fit.rows.empty()) {
+    dictionary.push_back({"thesis-cost-fit.csv", cost_fit_file_description, &cost_fit_file_dictionary()});
+  }
   write_column_dictionary(options.folder, dictionary);
 
   std::optional<ThesisReference> thesis;
@@ -101,10 +108,7 @@ void write_report(const ReportOptions& options) {
     write_standings_markdown(standing, markdown);
     if (!markdown.flush()) throw std::runtime_error((options.folder / "summary.md").string() + ": cannot be written");
   }
-  if (thesis) {
-    const CostFit fit = fit_thesis_costs(runs, *thesis);
-    if (!fit.rows.empty()) write_cost_fit(fit, options.folder);
-  }
+  if (!cost_fit.rows.empty()) write_cost_fit(cost_fit, options.folder);
   write_rankings_latex(rankings, options.folder / "rankings.tex");
   write_standings_latex(standing, options.folder / "standings.tex");
   if (with_claims) {

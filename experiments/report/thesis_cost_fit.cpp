@@ -155,6 +155,25 @@ CostFit fit_thesis_costs(const std::vector<RunResult>& runs, const ThesisReferen
   return fit;
 }
 
+const std::vector<ColumnEntry>& cost_fit_file_dictionary() {
+  static const std::vector<ColumnEntry> columns{
+      {"scenario", "", "our scenario reproducing the thesis's table"},
+      {"planner", "", "our planner's name for the thesis's"},
+      {"map", "", "the thesis's map, 1 or 2"},
+      {"thesis_collision_checks", "count", "the thesis's C.C."},
+      {"thesis_lookups", "count", "the thesis's N.N."},
+      {"thesis_time", "seconds", "the thesis's mean time to the goal"},
+      {"collision_checks_mean", "count", "our mean C.C. over the finished runs"},
+      {"lookups_mean", "count", "our mean N.N. over the finished runs"},
+      {"cells_per_check", "count", "our grid cells walked per collision check"},
+      {"rectangles_per_check", "count", "our static and moving rectangles tested per collision check"},
+      {"points_per_lookup", "count", "our points visited per look-up"},
+      {"model_time", "seconds", "the fitted model's time for the thesis's C.C. and N.N."},
+      {"relative_residual", "fraction", "(thesis_time - model_time) / thesis_time"},
+  };
+  return columns;
+}
+
 void write_cost_fit(const CostFit& fit, const std::filesystem::path& folder) {
   const std::filesystem::path csv_file = folder / "thesis-cost-fit.csv";
   std::ofstream csv(csv_file, std::ios::binary | std::ios::trunc);

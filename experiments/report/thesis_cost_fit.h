@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "experiments/report/report_thesis.h"
+#include "experiments/runner/column_dictionary.h"
 #include "experiments/runner/experiment_runs_file.h"
 
 namespace replan::experiments {
@@ -49,5 +50,11 @@ CostFit fit_thesis_costs(const std::vector<RunResult>& runs, const ThesisReferen
 // thesis-cost-fit.csv (one row per thesis row) and thesis-cost-fit.md (the constants, the
 // rows, and per map and counter the thesis's rate beside the model's) in `folder`.
 void write_cost_fit(const CostFit& fit, const std::filesystem::path& folder);
+
+// thesis-cost-fit.csv's columns, for COLUMNS.md.
+inline constexpr const char* cost_fit_file_description =
+    "One row per row of the thesis's tables 4.1 to 4.5 that these runs hold, written by `replan report`: the fit of "
+    "the thesis's machine (thesis-cost-fit.md gives its constants and residuals per map and counter).";
+const std::vector<ColumnEntry>& cost_fit_file_dictionary();
 
 }  // namespace replan::experiments

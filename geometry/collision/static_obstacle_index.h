@@ -4,6 +4,7 @@
 // inserted at any time (revealed hidden obstacles) without a rebuild.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -50,20 +51,26 @@ class StaticObstacleIndex {
   bool walk_candidates(const Segment& s, Visitor&& visit, CellDone&& cell_done) const;
 
  private:
-  // walk_candidates, adding each cell and each candidate offered to `work`.
+  // walk_candidates, adding each cell and each candidate offered to `work`; counted in
+  // locals, which stay in registers, and added once.
   template <class Visitor, class CellDone>
   bool walk_counted(const Segment& s, CollisionWork& work, Visitor&& visit, CellDone&& cell_done) const {
-    return grid_.walk(
+    std::uint64_t cells = 0;
+    std::uint64_t tested = 0;
+    const bool stopped = grid_.walk(
         s,
         [&](std::size_t cell) {
-          ++work.cells_walked;
+          ++cells;
           for (const IndexedBox& candidate : cells_[cell]) {
-            ++work.static_rectangles_tested;
+            ++tested;
             if (visit(candidate)) return true;
           }
           return false;
         },
         cell_done);
+    work.cells_walked += cells;
+    work.static_rectangles_tested += tested;
+    return stopped;
   }
 
   UniformGrid grid_;
