@@ -177,7 +177,8 @@ TEST_CASE("a row's status reads back as how the run ended, with its detail", "[r
 
   for (const RunResult& result : {ok, thrown, crashed, timed_out})
     CHECK(read_back(replan::experiments::row_of(result)) == result);
-  CHECK(replan::experiments::row_of(crashed).values.back() == "crashed: SIGSEGV (signal 11)");
+  CHECK(replan::experiments::row_of(crashed).values[replan::experiments::runs_file_column("status")] ==
+        "crashed: SIGSEGV (signal 11)");
 }
 
 TEST_CASE("a value run_record_values could not have written is refused, naming its column", "[run-record-row]") {
@@ -248,7 +249,12 @@ TEST_CASE("a runs.csv without peak_rss_mib reads with the memory unmeasured, and
   CHECK(results.front().record.scenario == "dynamic-map1");
   CHECK(std::ranges::none_of(results, [](const auto& result) { return result.record.peak_rss_mib.has_value(); }));
   CHECK(replan::experiments::read_runs_file(file).front().value("peak_rss_mib").empty());
-  CHECK_THROWS_WITH(replan::experiments::RunsFileWriter(file, replan::experiments::RunsFileWriter::Existing::keep),
-                    Catch::Contains("runs.csv:1: was written by an older replan, without the peak_rss_mib column"));
+  // Older still than the primitive work's columns, which read empty too.
+  CHECK(std::ranges::none_of(results, [](const auto& result) { return result.record.cells_walked.has_value(); }));
+  CHECK(replan::experiments::read_runs_file(file).front().value("points_visited").empty());
+  CHECK_THROWS_WITH(
+      replan::experiments::RunsFileWriter(file, replan::experiments::RunsFileWriter::Existing::keep),
+      Catch::Contains(
+          "runs.csv:1: was written by an older replan, without the peak_rss_mib and primitive work columns"));
   fs::remove_all(folder);
 }
