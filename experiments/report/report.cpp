@@ -17,6 +17,7 @@
 #include "experiments/report/report_thesis.h"
 #include "experiments/report/sensitivity_report.h"
 #include "experiments/report/sensitivity_writers.h"
+#include "experiments/report/thesis_cost_fit.h"
 #include "experiments/runner/column_dictionary.h"
 #include "experiments/runner/experiment_runs_file.h"
 
@@ -86,6 +87,13 @@ void write_report(const ReportOptions& options) {
   if (with_today_claims) {
     dictionary.push_back({"today-claims.csv", today_claims_file_description, &claims_file_dictionary()});
   }
+  CostFit cost_fit;
+  if (!options.thesis_reference.empty() && fs::exists(options.thesis_reference / "thesis.csv")) {
+    cost_fit = fit_thesis_costs(runs, ThesisReference(options.thesis_reference));
+  }
+  if (!cost_fit.rows.empty()) {
+    dictionary.push_back({"thesis-cost-fit.csv", cost_fit_file_description, &cost_fit_file_dictionary()});
+  }
   write_column_dictionary(options.folder, dictionary);
 
   std::optional<ThesisReference> thesis;
@@ -102,6 +110,7 @@ void write_report(const ReportOptions& options) {
     write_standings_markdown(standing, markdown);
     if (!markdown.flush()) throw std::runtime_error((options.folder / "summary.md").string() + ": cannot be written");
   }
+  if (!cost_fit.rows.empty()) write_cost_fit(cost_fit, options.folder);
   write_rankings_latex(rankings, options.folder / "rankings.tex");
   write_standings_latex(standing, options.folder / "standings.tex");
   if (with_claims) {
