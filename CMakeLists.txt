@@ -60,6 +60,12 @@ if(REPLAN_SANITIZE)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(replan_options INTERFACE -Wno-maybe-uninitialized)
   endif()
+  # Clang also checks pointer arithmetic on null, which Boost.Container's deque does when it
+  # clears an empty deque (inside CGAL's kd-tree); the list exempts that header alone.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    target_compile_options(replan_options
+                           INTERFACE -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizer-ignorelist.txt)
+  endif()
   target_link_options(replan_options INTERFACE -fsanitize=address,undefined)
 endif()
 # CGAL's interval filter needs the FPU rounding mode it sets; keep the compiler from folding it away.

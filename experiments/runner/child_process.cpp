@@ -88,9 +88,12 @@ ChildEnd end_of(int status, const rusage& usage) {
 
 }  // namespace
 
+// GCC says ASan is on with __SANITIZE_ADDRESS__, clang with __has_feature.
 bool address_space_limit_supported() {
 #if defined(__SANITIZE_ADDRESS__)
   return false;
+#elif defined(__has_feature)
+  return !__has_feature(address_sanitizer);
 #else
   return true;
 #endif
