@@ -57,7 +57,7 @@ TEST_CASE("the quick and the full reproduction run the bundled experiment files"
   CHECK(replan::experiments::reproduction_folder(options) == fs::path("elsewhere"));
 }
 
-TEST_CASE("--sensitivity adds the sensitivity sweep's experiment file, quick or full", "[reproduce]") {
+TEST_CASE("reproduce --sensitivity adds the sensitivity sweep's experiment file, quick or full", "[reproduce]") {
   ReproduceOptions options = bundled_options();
   options.sensitivity = true;
   options.quick = true;
