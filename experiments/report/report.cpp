@@ -110,7 +110,13 @@ void write_report(const ReportOptions& options) {
     write_standings_markdown(standing, markdown);
     if (!markdown.flush()) throw std::runtime_error((options.folder / "summary.md").string() + ": cannot be written");
   }
-  if (!cost_fit.rows.empty()) write_cost_fit(cost_fit, options.folder);
+  if (!cost_fit.rows.empty()) {
+    write_cost_fit(cost_fit, options.folder);
+    write_cost_fit_latex(cost_fit, options.folder / "thesis-cost-fit.tex");
+    std::ofstream markdown(options.folder / "summary.md", std::ios::binary | std::ios::app);
+    write_cost_fit_summary(cost_fit, markdown);
+    if (!markdown.flush()) throw std::runtime_error((options.folder / "summary.md").string() + ": cannot be written");
+  }
   write_rankings_latex(rankings, options.folder / "rankings.tex");
   write_standings_latex(standing, options.folder / "standings.tex");
   if (with_claims) {

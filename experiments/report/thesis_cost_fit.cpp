@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "experiments/report/report_format.h"
 #include "geometry/base/csv.h"
 #include "geometry/base/number_text.h"
 
@@ -61,12 +62,6 @@ double relative_squares(const std::vector<Vector>& a, const std::vector<double>&
     sum += (1 - model / y[i]) * (1 - model / y[i]);
   }
   return sum;
-}
-
-std::string fixed(double value, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
 }
 
 std::string general(double value) {
@@ -210,11 +205,13 @@ void write_cost_fit(const CostFit& fit, const std::filesystem::path& folder) {
        << fixed(row.model_time, 2) << " | " << fixed(100 * (row.thesis_time - row.model_time) / row.thesis_time, 0)
        << " % |\n";
   }
-  md << "\nPer map and counter: the thesis's rate (its C.C. or N.N. over its time, summed over the map's rows) "
-        "beside the model's (the same counts over the model's time), and the root mean square of the relative "
-        "residuals of T.\n\n"
-     << "| map | counter | thesis per second | model per second | difference | RMS residual of T |\n"
-     << "| --- | --- | --- | --- | --- | --- |\n";
+  md << "\n";
+  write_cost_fit_rates_markdown(fit, md);
+  if (!md.flush()) throw std::runtime_error(md_file.string() + ": cannot be written");
+}
+
+std::vector<CostFitRate> cost_fit_rates(const CostFit& fit) {
+  std::vector<CostFitRate> rates;
   for (const int map : {1, 2}) {
     double checks = 0, lookups = 0, time = 0, model = 0, squares = 0, rows = 0;
     for (const CostFitRow& row : fit.rows) {
@@ -228,15 +225,56 @@ void write_cost_fit(const CostFit& fit, const std::filesystem::path& folder) {
       rows += 1;
     }
     if (rows == 0) continue;
-    const std::string rms = fixed(100 * std::sqrt(squares / rows), 0) + " %";
-    for (const auto& [name, count] : {std::pair{"C.C.", checks}, std::pair{"N.N.", lookups}}) {
-      const double thesis_rate = count / time;
-      const double model_rate = model > 0 ? count / model : 0;
-      md << "| " << map << " | " << name << " | " << fixed(thesis_rate, 0) << " | " << fixed(model_rate, 0) << " | "
-         << fixed(thesis_rate > 0 ? 100 * (model_rate - thesis_rate) / thesis_rate : 0, 0) << " % | " << rms << " |\n";
+    const double rms = std::sqrt(squares / rows);
+    for (const auto& [counter, count] : {std::pair{"C.C.", checks}, std::pair{"N.N.", lookups}}) {
+      rates.push_back({map, counter, count / time, model > 0 ? count / model : 0, rms});
     }
   }
-  if (!md.flush()) throw std::runtime_error(md_file.string() + ": cannot be written");
+  return rates;
+}
+
+void write_cost_fit_rates_markdown(const CostFit& fit, std::ostream& out) {
+  out << "Per map and counter: the thesis's rate (its C.C. or N.N. over its time, summed over the map's rows) "
+         "beside the model's (the same counts over the model's time), and the root mean square of the relative "
+         "residuals of T.\n\n"
+      << "| map | counter | thesis per second | model per second | difference | RMS residual of T |\n"
+      << "| --- | --- | --- | --- | --- | --- |\n";
+  for (const CostFitRate& rate : cost_fit_rates(fit)) {
+    const double difference = rate.thesis_per_second > 0
+                                  ? 100 * (rate.model_per_second - rate.thesis_per_second) / rate.thesis_per_second
+                                  : 0;
+    out << "| " << rate.map << " | " << rate.counter << " | " << fixed(rate.thesis_per_second, 0) << " | "
+        << fixed(rate.model_per_second, 0) << " | " << fixed(difference, 0) << " % | "
+        << fixed(100 * rate.rms_residual, 0) << " % |\n";
+  }
+}
+
+void write_cost_fit_summary(const CostFit& fit, std::ostream& out) {
+  out << "\n## The thesis's machine, fitted\n\n"
+      << "The thesis preset (`conditions = \"thesis\"`) charges a check and a look-up for the primitive work they "
+         "do. Fitted to tables 4.1 to 4.5 on these runs: "
+      << general(fit.seconds_per[0] * 1e6) << " us a grid cell walked, " << general(fit.seconds_per[1] * 1e6)
+      << " us a rectangle tested, " << general(fit.seconds_per[2] * 1e6)
+      << " us a point visited (thesis-cost-fit.md gives every row).\n\n";
+  write_cost_fit_rates_markdown(fit, out);
+}
+
+void write_cost_fit_latex(const CostFit& fit, const std::filesystem::path& file) {
+  std::ofstream tex(file, std::ios::binary | std::ios::trunc);
+  tex << "\\begin{table}[htbp]\n\\centering\n"
+      << "\\caption{The thesis's machine, fitted to its tables 4.1 to 4.5: " << general(fit.seconds_per[0] * 1e6)
+      << "\\,$\\mu$s a grid cell walked, " << general(fit.seconds_per[1] * 1e6) << "\\,$\\mu$s a rectangle tested, "
+      << general(fit.seconds_per[2] * 1e6)
+      << "\\,$\\mu$s a point visited. Per map and counter, the thesis's rate beside the model's, and the root "
+         "mean square of the relative residuals of the time.}\n"
+      << "\\label{table:cost-fit}\n\\begin{tabular}{rlrrr}\n\\hline\n"
+      << "map & counter & thesis per s & model per s & RMS residual \\\\\n\\hline\n";
+  for (const CostFitRate& rate : cost_fit_rates(fit)) {
+    tex << rate.map << " & " << rate.counter << " & " << fixed(rate.thesis_per_second, 0) << " & "
+        << fixed(rate.model_per_second, 0) << " & " << fixed(100 * rate.rms_residual, 0) << "\\,\\% \\\\\n";
+  }
+  tex << "\\hline\n\\end{tabular}\n\\end{table}\n";
+  if (!tex.flush()) throw std::runtime_error(file.string() + ": cannot be written");
 }
 
 }  // namespace replan::experiments

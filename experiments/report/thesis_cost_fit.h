@@ -13,6 +13,7 @@
 
 #include <array>
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,22 @@ CostFit fit_thesis_costs(const std::vector<RunResult>& runs, const ThesisReferen
 // thesis-cost-fit.csv (one row per thesis row) and thesis-cost-fit.md (the constants, the
 // rows, and per map and counter the thesis's rate beside the model's) in `folder`.
 void write_cost_fit(const CostFit& fit, const std::filesystem::path& folder);
+
+// The thesis's checks or look-ups per second on one map (its counts over its times, summed
+// over the map's rows) beside the model's (the same counts over the model's times), and the
+// root mean square of the map's relative residuals of T.
+struct CostFitRate {
+  int map = 0;
+  std::string counter;  // "C.C." or "N.N."
+  double thesis_per_second = 0, model_per_second = 0, rms_residual = 0;
+};
+std::vector<CostFitRate> cost_fit_rates(const CostFit& fit);
+
+// The rates as a markdown table; with the constants, as a section of summary.md; and as
+// the paper's table (table:cost-fit).
+void write_cost_fit_rates_markdown(const CostFit& fit, std::ostream& out);
+void write_cost_fit_summary(const CostFit& fit, std::ostream& out);
+void write_cost_fit_latex(const CostFit& fit, const std::filesystem::path& file);
 
 // thesis-cost-fit.csv's columns, for COLUMNS.md.
 inline constexpr const char* cost_fit_file_description =
