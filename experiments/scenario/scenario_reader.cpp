@@ -101,7 +101,10 @@ class ScenarioFileReader {
     // first problem reported the first one in the file.
     std::ranges::stable_sort(entries, {}, &Entry::line);
     // The preset first, wherever the file puts it: the file's own keys override it.
-    std::ranges::stable_partition(entries, [](const Entry& entry) { return entry.name == conditions_key_name; });
+    // std::stable_partition, not the ranges form: clang 14 cannot instantiate the subrange
+    // that one returns with GCC 12's library.
+    std::stable_partition(entries.begin(), entries.end(),
+                          [](const Entry& entry) { return entry.name == conditions_key_name; });
     for (const Entry& entry : entries) set(scenario, entry);
     if (!sweep) {
       check_conflicts(scenario);
