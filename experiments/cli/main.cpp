@@ -238,13 +238,22 @@ void add_reproduce(CLI::App& app, replan::experiments::ReproduceOptions& options
   reproduce->add_flag("--sensitivity", options.sensitivity,
                       "Also the sensitivity sweep (data/experiments/sensitivity.toml, or quick-sensitivity.toml with "
                       "--quick) and where each claim's verdict changes along it (DIR/sensitivity/)");
+  reproduce->add_flag("--today-only", options.today_only,
+                      "Only today's conditions: not also the thesis's (data/experiments/thesis.toml or "
+                      "quick-thesis.toml into DIR/thesis-conditions)");
   reproduce->add_option("--out", options.out,
                         "Output folder (default: results/quick or results/full; with --modern, results/modern-quick "
                         "or results/modern)");
   reproduce->add_option("--jobs", options.jobs, "Runs at a time (default: one per hardware thread)")
       ->check(whole_range(1, max_count));
-  reproduce->add_option("--experiments", options.experiments, "Run these experiment files instead of the thesis's")
-      ->check(CLI::ExistingFile);
+  CLI::Option* experiments =
+      reproduce->add_option("--experiments", options.experiments, "Run these experiment files instead of the thesis's")
+          ->check(CLI::ExistingFile);
+  reproduce
+      ->add_option("--thesis-conditions-experiments", options.thesis_conditions_experiments,
+                   "With --experiments: run these too, into DIR/thesis-conditions, and put both side by side")
+      ->check(CLI::ExistingFile)
+      ->needs(experiments);
   add_run_guards(*reproduce, options.guards);
   const auto data = replan::experiments::data_paths();
   options.experiment_folder = data.experiments();

@@ -51,35 +51,6 @@ std::string interval_text(const ClaimComparison& comparison) {
   return ratio_text(comparison.interval->low) + " – " + ratio_text(comparison.interval->high);
 }
 
-// Where a claim holds: each setting where every comparison holds, and a setting where some
-// do with those: "dynamic-map1 (only vs drrt-adv, mprrt-adv)".
-std::string held_text(const ClaimResult& result) {
-  if (result.verdict == ClaimResult::Verdict::holds) return "every setting";
-  if (result.verdict != ClaimResult::Verdict::partly) return "";
-  const Claim& claim = result.claim;
-  const bool against_one = claim.kind != ClaimKind::drop && claim.a.size() == 1;  // "vs b, c"
-  std::vector<std::string> settings;
-  for (std::size_t begin = 0; begin < result.comparisons.size();) {
-    const std::string& setting = result.comparisons[begin].setting;
-    std::size_t end = begin;
-    std::vector<std::string> held;
-    for (; end < result.comparisons.size() && result.comparisons[end].setting == setting; ++end) {
-      const ClaimComparison& comparison = result.comparisons[end];
-      if (comparison.outcome != ClaimComparison::Outcome::holds) continue;
-      held.push_back(claim.kind == ClaimKind::drop ? comparison.a
-                     : against_one                 ? comparison.b
-                                                   : comparison.a + " vs " + comparison.b);
-    }
-    if (std::ranges::find(result.settings_held, setting) != result.settings_held.end()) {
-      settings.push_back(setting);
-    } else if (!held.empty()) {
-      settings.push_back(setting + " (only " + (against_one ? "vs " : "") + list_text(held) + ")");
-    }
-    begin = end;
-  }
-  return list_text(settings);
-}
-
 // TeX's special characters escaped; the planners' and scenarios' names have none but '-'.
 std::string latex_text(const std::string& text) {
   std::string escaped;
@@ -137,6 +108,33 @@ std::string claim_form_text(const Claim& claim) {
              short_number(claim.ratio + claim.tolerance) + "]";
   }
   return {};
+}
+
+std::string claim_held_text(const ClaimResult& result) {
+  if (result.verdict == ClaimResult::Verdict::holds) return "every setting";
+  if (result.verdict != ClaimResult::Verdict::partly) return "";
+  const Claim& claim = result.claim;
+  const bool against_one = claim.kind != ClaimKind::drop && claim.a.size() == 1;  // "vs b, c"
+  std::vector<std::string> settings;
+  for (std::size_t begin = 0; begin < result.comparisons.size();) {
+    const std::string& setting = result.comparisons[begin].setting;
+    std::size_t end = begin;
+    std::vector<std::string> held;
+    for (; end < result.comparisons.size() && result.comparisons[end].setting == setting; ++end) {
+      const ClaimComparison& comparison = result.comparisons[end];
+      if (comparison.outcome != ClaimComparison::Outcome::holds) continue;
+      held.push_back(claim.kind == ClaimKind::drop ? comparison.a
+                     : against_one                 ? comparison.b
+                                                   : comparison.a + " vs " + comparison.b);
+    }
+    if (std::ranges::find(result.settings_held, setting) != result.settings_held.end()) {
+      settings.push_back(setting);
+    } else if (!held.empty()) {
+      settings.push_back(setting + " (only " + (against_one ? "vs " : "") + list_text(held) + ")");
+    }
+    begin = end;
+  }
+  return list_text(settings);
 }
 
 void write_claims_csv(const std::vector<ClaimResult>& results, const std::filesystem::path& file) {
@@ -201,7 +199,7 @@ void write_claims_markdown(const std::vector<ClaimResult>& results, const Claims
   for (const ClaimResult& result : results) {
     const Claim& claim = result.claim;
     out << "| " << claim.id << " | " << claim.section << " | “" << claim.words << "” | " << claim_form_text(claim)
-        << " | **" << verdict_name(result.verdict) << "** | " << held_text(result) << " |\n";
+        << " | **" << verdict_name(result.verdict) << "** | " << claim_held_text(result) << " |\n";
   }
   out << "\n### The comparisons\n\nThose with data (claims.csv has every one); n counts the pairs, or each side's "
          "runs when unpaired.\n\n| Claim | Setting | a | b | Ratio | 95 % CI | n | p | |\n"
@@ -244,7 +242,7 @@ void write_claims_latex(const std::vector<ClaimResult>& results, const ClaimsSec
         << "'' {\\scriptsize(a: " << latex_text(list_text(claim.a));
     if (!claim.b.empty()) out << "; b: " << latex_text(list_text(claim.b));
     out << "; " << latex_text(claim_form_text(claim)) << ")} & " << verdict_name(result.verdict) << " & \\raggedright "
-        << latex_text(held_text(result)) << " \\tabularnewline\n";
+        << latex_text(claim_held_text(result)) << " \\tabularnewline\n";
   }
   out << "\\bottomrule\n\\end{longtable}}\n";
   if (results.empty()) out << "No claims were evaluated.\n";

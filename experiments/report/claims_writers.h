@@ -14,6 +14,9 @@ namespace replan::experiments {
 
 // What the claim says of the ratio, in words: "a / b < 0.67", "a / b in [1.45, 1.65]".
 std::string claim_form_text(const Claim& claim);
+// Where a claim holds: "every setting" when it HOLDS; for PARTLY each setting where every
+// comparison holds, and a setting where some do with those: "dynamic-map1 (only vs drrt-adv)".
+std::string claim_held_text(const ClaimResult& result);
 
 // claims.csv's columns, in order, for COLUMNS.md.
 const std::vector<ColumnEntry>& claims_file_dictionary();

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <utility>
 
+#include "experiments/report/conditions_comparison.h"
 #include "experiments/report/external_program.h"
 #include "experiments/report/figure_data.h"
 #include "experiments/report/gnuplot_runner.h"
@@ -76,6 +77,11 @@ FigureList write_figures(const FigureOptions& options) {
     list.box_plots.push_back(name);
   }
   gnuplot.write_log();
+  if (has_thesis_conditions(options.folder)) {
+    FigureOptions preset = options;
+    preset.folder = thesis_conditions_folder(options.folder);
+    write_figures(preset);
+  }
   return list;
 }
 

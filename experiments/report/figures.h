@@ -3,7 +3,8 @@
 //   SWEEP-times, SWEEP-success   time to goal and success rate against the swept count
 //                                (the thesis's figures 4.6 and 4.7), ours beside the thesis's
 //   times-SCENARIO               a box plot of time to goal per planner
-// The data files go to DIR/figures/data/, gnuplot's output to DIR/figures/gnuplot.log.
+// The data files go to DIR/figures/data/, gnuplot's output to DIR/figures/gnuplot.log. When
+// DIR/thesis-conditions holds runs (conditions_comparison.h), its figures are drawn too.
 #pragma once
 
 #include <filesystem>
@@ -25,7 +26,7 @@ struct FigureList {
 };
 
 // Throws std::runtime_error when gnuplot is not installed (before anything is written),
-// runs.csv does not read, or gnuplot fails (naming its log).
+// runs.csv does not read, or gnuplot fails (naming its log). The list is DIR's figures.
 FigureList write_figures(const FigureOptions& options);
 
 // The box plot's name of a scenario: "times-" and the scenario's LaTeX table name's stem.

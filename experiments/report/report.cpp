@@ -9,6 +9,8 @@
 #include "experiments/report/claims_evaluation.h"
 #include "experiments/report/claims_reader.h"
 #include "experiments/report/claims_writers.h"
+#include "experiments/report/conditions_claims.h"
+#include "experiments/report/conditions_comparison.h"
 #include "experiments/report/report_latex.h"
 #include "experiments/report/report_markdown.h"
 #include "experiments/report/report_rankings.h"
@@ -78,6 +80,11 @@ void write_report(const ReportOptions& options) {
       {"runs.csv", runs_file_description, &runs_file_dictionary()},
       {"summary.csv", "One row per (scenario, planner), written by `replan report`.", &summary_file_dictionary()}};
   if (with_claims) dictionary.push_back({"claims.csv", claims_file_description, &claims_file_dictionary()});
+  const bool with_thesis_conditions = has_thesis_conditions(options.folder);
+  if (with_claims && with_thesis_conditions) {
+    dictionary.push_back(
+        {"conditions/claims.csv", conditions_claims_file_description, &conditions_claims_file_dictionary()});
+  }
   const fs::path today_claims_file = options.thesis_reference / "today-claims.toml";
   std::vector<ClaimResult> today_claims;
   if (!options.thesis_reference.empty() && fs::exists(today_claims_file)) {
@@ -136,6 +143,13 @@ void write_report(const ReportOptions& options) {
     if (planner.scenario == scenario) continue;
     scenario = planner.scenario;
     write_latex_table(summary, scenario, tables / latex_table_name(scenario));
+  }
+
+  if (with_thesis_conditions) {
+    ReportOptions preset = options;
+    preset.folder = thesis_conditions_folder(options.folder);
+    write_report(preset);
+    write_conditions_comparison(options.folder, options.thesis_reference);
   }
 }
 

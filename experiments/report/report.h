@@ -1,5 +1,6 @@
 // `replan report DIR`: DIR/summary.csv, DIR/summary.md and DIR/tables/SCENARIO.tex from
-// DIR/runs.csv.
+// DIR/runs.csv; when DIR/thesis-conditions holds runs too, its own report and both side by
+// side (conditions_comparison.h).
 #pragma once
 
 #include <filesystem>

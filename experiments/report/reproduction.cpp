@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
+#include <string>
 
+#include "experiments/report/conditions_comparison.h"
 #include "experiments/report/external_program.h"
 #include "experiments/report/figures.h"
 #include "experiments/report/paper.h"
@@ -20,6 +23,11 @@ namespace fs = std::filesystem;
 std::string elapsed_since(std::chrono::steady_clock::time_point start) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return std::to_string(static_cast<long long>(seconds + 0.5)) + " s";
+}
+
+std::string runs_text(const ExperimentOutcome& outcome) {
+  return std::to_string(outcome.planned) + " runs: " + std::to_string(outcome.skipped) + " from before, " +
+         std::to_string(outcome.done) + " made now, of which " + std::to_string(outcome.failures) + " failed";
 }
 
 // The scenario files the experiments name, each once.
@@ -53,6 +61,12 @@ std::vector<fs::path> reproduction_files(const ReproduceOptions& options) {
   return files;
 }
 
+std::vector<fs::path> thesis_conditions_files(const ReproduceOptions& options) {
+  if (!options.experiments.empty()) return options.thesis_conditions_experiments;
+  if (options.today_only || options.modern) return {};
+  return {options.experiment_folder / (options.quick ? "quick-thesis.toml" : "thesis.toml")};
+}
+
 fs::path reproduction_folder(const ReproduceOptions& options) {
   if (options.out) return *options.out;
   if (options.modern) return fs::path("results") / (options.quick ? "modern-quick" : "modern");
@@ -71,6 +85,14 @@ void reproduce(const ReproduceOptions& options, std::ostream& out, std::ostream&
   experiment.jobs = options.jobs;
   experiment.guards = options.guards;
   const ExperimentOutcome outcome = run_experiment(experiment, log, style);
+  std::optional<ExperimentOutcome> preset_outcome;
+  ExperimentOptions preset = experiment;
+  preset.files = thesis_conditions_files(options);
+  preset.out = thesis_conditions_folder(folder);
+  if (!preset.files.empty()) {
+    log << "replan: the same under the thesis's conditions, into " << preset.out.string() << '\n';
+    preset_outcome = run_experiment(preset, log, style);
+  }
   log << "replan: experiments done in " << elapsed_since(start) << '\n';
 
   ReportOptions report;
@@ -95,9 +117,13 @@ void reproduce(const ReproduceOptions& options, std::ostream& out, std::ostream&
 
   const fs::path pdf = build_paper({folder, options.paper});
 
-  out << "runs        " << (folder / "runs.csv").string() << " (" << outcome.planned << " runs: " << outcome.skipped
-      << " from before, " << outcome.done << " made now, of which " << outcome.failures << " failed)\n"
-      << "manifest    " << (folder / "manifest.toml").string() << '\n'
+  out << "runs        " << (folder / "runs.csv").string() << " (" << runs_text(outcome) << ")\n";
+  if (preset_outcome) {
+    out << "thesis's conditions " << (thesis_conditions_folder(folder) / "runs.csv").string() << " ("
+        << runs_text(*preset_outcome) << "), each with its report and figures; both side by side in "
+        << (folder / "conditions").string() << "/\n";
+  }
+  out << "manifest    " << (folder / "manifest.toml").string() << '\n'
       << "summary     " << (folder / "summary.md").string() << " and summary.csv\n"
       << "tables      " << (folder / "tables").string() << "/SCENARIO.tex, rankings in "
       << (folder / "rankings.tex").string() << '\n'

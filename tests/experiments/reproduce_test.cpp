@@ -48,11 +48,24 @@ TEST_CASE("the quick and the full reproduction run the bundled experiment files"
   CHECK(replan::experiments::reproduction_folder(options) == fs::path("results/quick"));
   // Five settings and five sweep counts, six planners, ten runs each.
   CHECK(total_runs(quick) == 10 * 6 * 10);
+  // The same settings and sweep under the thesis's conditions, into thesis-conditions/.
+  const auto quick_thesis = replan::experiments::thesis_conditions_files(options);
+  REQUIRE(quick_thesis.size() == 1);
+  CHECK(total_runs(quick_thesis) == 10 * 6 * 10);
+  CHECK(replan::experiments::read_experiment_file(quick_thesis[0]).scenarios[0].conditions ==
+        replan::experiments::Conditions::thesis);
   options.quick = false;
   const auto full = replan::experiments::reproduction_files(options);
   CHECK(replan::experiments::reproduction_folder(options) == fs::path("results/full"));
   CHECK(full.size() == 4);
   CHECK(total_runs(full) == 10 * 6 * 100);  // as the thesis: 100 runs per planner
+  CHECK(total_runs(replan::experiments::thesis_conditions_files(options)) == 10 * 6 * 100);
+  options.today_only = true;
+  CHECK(replan::experiments::thesis_conditions_files(options).empty());
+  options.today_only = false;
+  options.modern = true;  // today's planners run under today's conditions only
+  CHECK(replan::experiments::thesis_conditions_files(options).empty());
+  options.modern = false;
   options.out = "elsewhere";
   CHECK(replan::experiments::reproduction_folder(options) == fs::path("elsewhere"));
 }
@@ -84,6 +97,7 @@ TEST_CASE("replan reproduce runs the experiments, then the report, figures and p
   fs::remove_all(folder);
   ReproduceOptions options = bundled_options();
   options.experiments = {source("tests/data/experiments/tiny.toml")};
+  options.thesis_conditions_experiments = {source("tests/data/experiments/tiny-thesis.toml")};
   options.out = folder;
   options.jobs = 2;
   std::ostringstream out;
@@ -92,10 +106,14 @@ TEST_CASE("replan reproduce runs the experiments, then the report, figures and p
 
   CHECK(replan::experiments::read_runs_file(folder / "runs.csv").size() == 12);
   CHECK_THAT(out.str(), Catch::Contains("(12 runs: 0 from before, 12 made now, of which 0 failed)"));
+  CHECK(replan::experiments::read_runs_file(folder / "thesis-conditions/runs.csv").size() == 2);
+  CHECK_THAT(out.str(), Catch::Contains("(2 runs: 0 from before, 2 made now, of which 0 failed)"));
   CHECK_THAT(out.str(), Catch::Contains((folder / "paper.pdf").string()));
-  for (const char* file : {"manifest.toml", "summary.md", "summary.csv", "rankings.tex", "tables/tiny-corridor.tex",
-                           "figures/times-tiny-corridor.svg", "figures/times-tiny-walled-goal.pdf",
-                           "figures/tiny-speeds-times.svg", "figures/tiny-speeds-success.pdf", "paper.pdf"}) {
+  for (const char* file :
+       {"manifest.toml", "summary.md", "summary.csv", "rankings.tex", "tables/tiny-corridor.tex",
+        "figures/times-tiny-corridor.svg", "figures/times-tiny-walled-goal.pdf", "figures/tiny-speeds-times.svg",
+        "figures/tiny-speeds-success.pdf", "paper.pdf", "thesis-conditions/summary.md",
+        "thesis-conditions/figures/times-tiny-corridor.pdf", "conditions/tiny-corridor.tex"}) {
     CHECK(fs::exists(folder / file));
   }
   // The sweep's axis names the key the manifest shows varying.
@@ -108,5 +126,6 @@ TEST_CASE("replan reproduce runs the experiments, then the report, figures and p
   std::ostringstream again;
   replan::experiments::reproduce(options, again, log, replan::experiments::ProgressLine::Style::log_lines);
   CHECK_THAT(again.str(), Catch::Contains("(12 runs: 12 from before, 0 made now"));
+  CHECK_THAT(again.str(), Catch::Contains("(2 runs: 2 from before, 0 made now"));
   fs::remove_all(folder);
 }
