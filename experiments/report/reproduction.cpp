@@ -64,7 +64,12 @@ std::vector<fs::path> reproduction_files(const ReproduceOptions& options) {
 std::vector<fs::path> thesis_conditions_files(const ReproduceOptions& options) {
   if (!options.experiments.empty()) return options.thesis_conditions_experiments;
   if (options.today_only || options.modern) return {};
-  return {options.experiment_folder / (options.quick ? "quick-thesis.toml" : "thesis.toml")};
+  const fs::path& folder = options.experiment_folder;
+  std::vector<fs::path> files{folder / (options.quick ? "quick-thesis.toml" : "thesis.toml")};
+  if (options.sensitivity) {
+    files.push_back(folder / (options.quick ? "quick-thesis-sensitivity.toml" : "thesis-sensitivity.toml"));
+  }
+  return files;
 }
 
 fs::path reproduction_folder(const ReproduceOptions& options) {
@@ -113,7 +118,13 @@ void reproduce(const ReproduceOptions& options, std::ostream& out, std::ostream&
     write_survivability(survivability, log);
   }
 
-  if (options.sensitivity) write_sensitivity({folder, options.thesis_reference, options.plots});
+  if (options.sensitivity) {
+    write_sensitivity({folder, options.thesis_reference, options.plots, ""});
+    if (preset_outcome) {
+      write_sensitivity(
+          {thesis_conditions_folder(folder), options.thesis_reference, options.plots, "thesis-conditions/"});
+    }
+  }
 
   const fs::path pdf = build_paper({folder, options.paper});
 

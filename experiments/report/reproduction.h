@@ -11,7 +11,7 @@
 // folder results/modern-quick or results/modern), with the survivability of every scenario
 // that has moving obstacles (survivability_report.h); with `sensitivity` also
 // quick-sensitivity.toml or sensitivity.toml into the same folder, and its flips
-// (sensitivity_report.h).
+// (sensitivity_report.h), and (quick-)thesis-sensitivity.toml into thesis-conditions/.
 #pragma once
 
 #include <cstddef>

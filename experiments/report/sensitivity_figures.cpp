@@ -90,7 +90,7 @@ void write_sensitivity_data(const std::vector<SensitivityRow>& rows, const std::
 }
 
 std::vector<std::string> write_sensitivity_figures(const std::vector<SensitivityRow>& rows, const fs::path& plots,
-                                                   const fs::path& figures) {
+                                                   const fs::path& figures, const SensitivityPaperPlace& place) {
   fs::create_directories(figures / "data");
   GnuplotRunner gnuplot(plots, figures);
   std::vector<std::pair<std::string, std::string>> panels;  // (key, setting), in the rows' order
@@ -114,10 +114,12 @@ std::vector<std::string> write_sensitivity_figures(const std::vector<Sensitivity
                                     {"logx", spans_orders(rows, key) ? "1" : "0"},
                                     {"title", setting}});
     names.push_back(name);
-    tex << "\\begin{figure}[htbp]\n  \\centering\n  \\resultgraphic{width=\\textwidth}{sensitivity/figures/" << name
+    tex << "\\begin{figure}[htbp]\n  \\centering\n  \\resultgraphic{width=\\textwidth}{" << place.folder
+        << "sensitivity/figures/" << name
         << ".pdf}\n  \\caption{S.R., success without contact and mean time to goal (95\\,\\% interval) in \\texttt{"
         << latex_escape(setting) << "} against \\texttt{" << latex_escape(key)
-        << "}, every other key at its default.}\n  \\label{fig:sensitivity-" << name << "}\n\\end{figure}\n";
+        << "}, every other key at its default.}\n  \\label{fig:sensitivity-" << name << place.label_suffix
+        << "}\n\\end{figure}\n";
   }
   if (!tex.flush()) throw std::runtime_error((figures / "figures.tex").string() + ": cannot be written");
   gnuplot.write_log();

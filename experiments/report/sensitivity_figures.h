@@ -17,10 +17,18 @@ namespace replan::experiments {
 void write_sensitivity_data(const std::vector<SensitivityRow>& rows, const std::string& key, const std::string& setting,
                             const std::vector<std::string>& planners, const std::filesystem::path& file);
 
+// Where figures.tex's figures stand in the paper: their folder within the paper's results
+// folder ("" or "thesis-conditions/") and the end of their labels ("" or "-thesis-conditions").
+struct SensitivityPaperPlace {
+  std::string folder;
+  std::string label_suffix;
+};
+
 // Draws every (key, setting) of the rows into `figures` (data files in figures/data/) and
 // writes figures/figures.tex; returns the figures' names without extension.
 std::vector<std::string> write_sensitivity_figures(const std::vector<SensitivityRow>& rows,
                                                    const std::filesystem::path& plots,
-                                                   const std::filesystem::path& figures);
+                                                   const std::filesystem::path& figures,
+                                                   const SensitivityPaperPlace& place = {});
 
 }  // namespace replan::experiments

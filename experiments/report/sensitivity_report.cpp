@@ -5,6 +5,7 @@
 
 #include "experiments/report/claims_reader.h"
 #include "experiments/report/external_program.h"
+#include "experiments/report/report_latex.h"
 #include "experiments/report/sensitivity_figures.h"
 #include "experiments/report/sensitivity_table.h"
 #include "experiments/report/sensitivity_writers.h"
@@ -12,6 +13,16 @@
 namespace replan::experiments {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// "" for the paper's own folder, "-thesis-conditions" for "thesis-conditions/".
+std::string paper_label_suffix(std::string folder) {
+  while (!folder.empty() && folder.back() == '/') folder.pop_back();
+  return folder.empty() ? folder : "-" + fs::path(latex_table_name(folder)).stem().string();
+}
+
+}  // namespace
 
 std::vector<ClaimAlongSweep> sensitivity_claims(const std::vector<RunResult>& runs, const fs::path& thesis_reference) {
   const fs::path claims_file = thesis_reference / "claims.toml";
@@ -45,7 +56,8 @@ SensitivityOutcome write_sensitivity(const SensitivityOptions& options) {
   }
   write_verdicts_csv(claims, out / "verdicts.csv");
   write_flips_csv(outcome.flips, out / "flips.csv");
-  write_flips_latex(claims, out / "flips.tex");
+  const std::string label_suffix = paper_label_suffix(options.paper_folder);
+  write_flips_latex(claims, out / "flips.tex", "table:flips" + label_suffix);
   {
     std::ofstream markdown(out / "sensitivity.md", std::ios::binary);
     write_sensitivity_markdown(claims, markdown);
@@ -58,7 +70,7 @@ SensitivityOutcome write_sensitivity(const SensitivityOptions& options) {
              &verdicts_file_dictionary()},
             {"flips.csv", "One row per change of a claim's verdict between neighbouring values of a key.",
              &flips_file_dictionary()}});
-  write_sensitivity_figures(rows, options.plots, out / "figures");
+  write_sensitivity_figures(rows, options.plots, out / "figures", {options.paper_folder, label_suffix});
   return outcome;
 }
 

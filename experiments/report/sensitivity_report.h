@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "experiments/report/sensitivity_flips.h"
@@ -23,6 +24,10 @@ struct SensitivityOptions {
   std::filesystem::path folder;
   std::filesystem::path thesis_reference;  // data/reference/, holding claims.toml
   std::filesystem::path plots;             // experiments/report/plots/
+  // Where DIR lies within the paper's results folder, "" or "thesis-conditions/": the
+  // prefix of figures.tex's paths and of the LaTeX labels, so both presets' sweeps can
+  // stand in one paper.
+  std::string paper_folder;
 };
 
 struct SensitivityOutcome {

@@ -92,14 +92,19 @@ void write_flips_csv(const std::vector<VerdictFlip>& flips, const std::filesyste
   check_written(out, file);
 }
 
-void write_flips_latex(const std::vector<ClaimAlongSweep>& claims, const std::filesystem::path& file) {
+void write_flips_latex(const std::vector<ClaimAlongSweep>& claims, const std::filesystem::path& file,
+                       const std::string& label) {
   std::ofstream out(file, std::ios::binary);
   out << "% Written by `replan sensitivity`: where each claim of the thesis changes its verdict.\n"
          "\\begingroup\\footnotesize\n"
          "\\begin{longtable}{@{}p{0.32\\linewidth}p{0.18\\linewidth}p{0.08\\linewidth}p{0.33\\linewidth}@{}}\n"
          "\\caption{The claims' verdicts along each sweep (H holds, P partly, F fails, - no data; lowest value "
          "first), each on the swept settings only, and the values between which a verdict changes.}"
-         "\\label{table:flips}\\\\\n"
+         "\\label{"
+      << label
+      << "}\\\\\n"
+      // The caption and its label once, the column heads on every page.
+      << "\\toprule\nClaim & Key & Verdicts & Changes \\\\\n\\midrule\n\\endfirsthead\n"
          "\\toprule\nClaim & Key & Verdicts & Changes \\\\\n\\midrule\n\\endhead\n";
   for (const ClaimAlongSweep& claim : claims) {
     std::string letters;

@@ -19,8 +19,9 @@ const std::vector<ColumnEntry>& flips_file_dictionary();
 void write_verdicts_csv(const std::vector<ClaimAlongSweep>& claims, const std::filesystem::path& file);
 void write_flips_csv(const std::vector<VerdictFlip>& flips, const std::filesystem::path& file);
 // One row per (claim, key): the verdicts, lowest value first, and the values between which
-// they change.
-void write_flips_latex(const std::vector<ClaimAlongSweep>& claims, const std::filesystem::path& file);
+// they change; a longtable labelled `label`.
+void write_flips_latex(const std::vector<ClaimAlongSweep>& claims, const std::filesystem::path& file,
+                       const std::string& label);
 // Per key: a table of the claims' verdicts at each value, and each claim's flips.
 void write_sensitivity_markdown(const std::vector<ClaimAlongSweep>& claims, std::ostream& out);
 

@@ -77,6 +77,12 @@ TEST_CASE("reproduce --sensitivity adds the sensitivity sweep's experiment file,
   const auto quick = replan::experiments::reproduction_files(options);
   REQUIRE(quick.size() == 3);
   CHECK(quick.back().filename() == "quick-sensitivity.toml");
+  // And under the thesis's conditions, its budget in microseconds: four values at 30 and 50
+  // obstacles, six planners, 2 runs.
+  const auto quick_thesis = replan::experiments::thesis_conditions_files(options);
+  REQUIRE(quick_thesis.size() == 2);
+  CHECK(quick_thesis.back().filename() == "quick-thesis-sensitivity.toml");
+  CHECK(total_runs({quick_thesis.back()}) == 2 * 4 * 6 * 2);
   // Budget 4 values, robot and obstacle speed 3 each, at 30 and 50 obstacles; sensor range 3
   // values in two settings: 26 scenarios, six planners, 2 runs.
   CHECK(total_runs({quick.back()}) == 26 * 6 * 2);
@@ -85,6 +91,7 @@ TEST_CASE("reproduce --sensitivity adds the sensitivity sweep's experiment file,
   REQUIRE(full.size() == 5);
   // Budget 8 values, robot and obstacle speed 5 each, at 30 and 50; sensor range 5 in two.
   CHECK(total_runs({full.back()}) == 46 * 6 * 50);
+  CHECK(total_runs({replan::experiments::thesis_conditions_files(options).back()}) == 2 * 8 * 6 * 50);
 }
 
 // The whole pipeline on the runner's tiny experiment: twelve runs of a few milliseconds.

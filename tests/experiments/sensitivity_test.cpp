@@ -261,7 +261,7 @@ TEST_CASE("replan sensitivity writes its tables, flips, markdown and figures", "
   for (const RunResult& result : sweep_runs()) rows.push_back(row_of(result));
   write_runs_file(folder / "runs.csv", rows);
   test_claims(folder);
-  const SensitivityOutcome outcome = write_sensitivity({folder, folder, source("experiments/report/plots")});
+  const SensitivityOutcome outcome = write_sensitivity({folder, folder, source("experiments/report/plots"), ""});
   CHECK(outcome.sweeps == 1);
   CHECK(outcome.flips.size() == 3);
   const fs::path out = folder / "sensitivity";
@@ -300,7 +300,18 @@ TEST_CASE("the paper gets the sensitivity section, its figures and its table, wi
   for (const RunResult& result : sweep_runs()) rows.push_back(row_of(result));
   write_runs_file(folder / "runs.csv", rows);
   test_claims(folder);
-  write_sensitivity({folder, folder, source("experiments/report/plots")});
+  write_sensitivity({folder, folder, source("experiments/report/plots"), ""});
+  // The same sweep as if run under the thesis's conditions too: its figures and table stand
+  // in the same paper, under their own paths and labels.
+  const fs::path preset = folder / "thesis-conditions";
+  fs::create_directories(preset);
+  fs::copy_file(folder / "runs.csv", preset / "runs.csv");
+  write_sensitivity({preset, folder, source("experiments/report/plots"), "thesis-conditions/"});
+  CHECK_THAT(contents(preset / "sensitivity/figures/figures.tex"),
+             Catch::Matchers::Contains("{thesis-conditions/sensitivity/figures/work-per-tick-dynamic-map1.pdf}") &&
+                 Catch::Matchers::Contains("\\label{fig:sensitivity-work-per-tick-dynamic-map1-thesis-conditions}"));
+  CHECK_THAT(contents(preset / "sensitivity/flips.tex"),
+             Catch::Matchers::Contains("\\label{table:flips-thesis-conditions}"));
   ReportOptions report;
   report.folder = folder;
   report.thesis_reference = folder;  // the claims, whose table the paper's text refers to
@@ -309,7 +320,10 @@ TEST_CASE("the paper gets the sensitivity section, its figures and its table, wi
   const std::string log = contents(folder / "paper/replan.log");
   CHECK_THAT(log, Catch::Matchers::Contains("sensitivity/flips.tex") &&
                       Catch::Matchers::Contains("sensitivity/figures/work-per-tick-sweep-moving-map1-50.pdf"));
+  CHECK_THAT(log,
+             Catch::Matchers::Contains("thesis-conditions/sensitivity/flips.tex") &&
+                 Catch::Matchers::Contains("thesis-conditions/sensitivity/figures/work-per-tick-dynamic-map1.pdf"));
   CHECK_THAT(log, !Catch::Matchers::Contains("There were undefined references") &&
-                      !Catch::Matchers::Contains("Overfull \\hbox"));
+                      !Catch::Matchers::Contains("multiply defined") && !Catch::Matchers::Contains("Overfull \\hbox"));
   fs::remove_all(folder);
 }
