@@ -7,6 +7,9 @@ if(NOT OMPL_FOUND)
 endif()
 add_executable(replan_tests main.cpp ${test_sources} ${support_sources})
 target_include_directories(replan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+if(OMPL_FOUND)
+  target_link_libraries(replan_tests PRIVATE replan_ompl_dependency)  # the OMPL bridge's own headers
+endif()
 target_link_libraries(replan_tests PRIVATE replan_experiments
                                            CGAL::CGAL PkgConfig::GMPXX Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_compile_definitions(replan_tests PRIVATE REPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
