@@ -91,7 +91,7 @@ TEST_CASE("reproduce --sensitivity adds the sensitivity sweep's experiment file,
   REQUIRE(full.size() == 5);
   // Budget 8 values, robot and obstacle speed 5 each, at 30 and 50; sensor range 5 in two.
   CHECK(total_runs({full.back()}) == 46 * 6 * 50);
-  CHECK(total_runs({replan::experiments::thesis_conditions_files(options).back()}) == 2 * 8 * 6 * 50);
+  CHECK(total_runs({replan::experiments::thesis_conditions_files(options).back()}) == 2 * 8 * 6 * 20);
 }
 
 // The whole pipeline on the runner's tiny experiment: twelve runs of a few milliseconds.
