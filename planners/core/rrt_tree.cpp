@@ -18,6 +18,10 @@ std::size_t RrtTree::add(geometry::Point point, std::size_t parent) {
   parents_.push_back(no_parent);
   links_.emplace_back();
   alive_.push_back(true);
+  keys_.push_back(next_key_++);
+  extent_ = node == 0 ? geometry::Box{point, point}
+                      : geometry::Box{{std::min(extent_.min.x, point.x), std::min(extent_.min.y, point.y)},
+                                      {std::max(extent_.max.x, point.x), std::max(extent_.max.y, point.y)}};
   ++live_count_;
   attach_to_parent(node, parent);
   return node;
@@ -31,6 +35,7 @@ void RrtTree::reserve(std::size_t count) {
   parents_.reserve(total);
   links_.reserve(total);
   alive_.reserve(total);
+  keys_.reserve(total);
 }
 
 std::vector<std::size_t> RrtTree::remove_subtree(std::size_t node) {
@@ -40,7 +45,7 @@ std::vector<std::size_t> RrtTree::remove_subtree(std::size_t node) {
   for (const std::size_t gone : removed) {
     alive_[gone] = false;
     links_[gone] = Links{};
-    if (gone < indexed_bound_) index_->remove(gone);
+    if (gone < indexed_bound_) index_->remove(keys_[gone]);
   }
   live_count_ -= removed.size();
   return removed;
@@ -58,6 +63,42 @@ void RrtTree::reroot(std::size_t node) {
     current = next;
   }
   root_ = node;
+}
+
+std::vector<std::size_t> RrtTree::compact() {
+  std::vector<std::size_t> renumbered(points_.size(), no_parent);
+  std::size_t live = 0;
+  for (std::size_t node = 0; node < points_.size(); ++node) {
+    if (alive_[node]) renumbered[node] = live++;
+  }
+  const auto renumber = [&renumbered](std::size_t node) { return node == no_parent ? no_parent : renumbered[node]; };
+  std::size_t new_indexed_bound = 0;
+  for (std::size_t node = 0; node < points_.size(); ++node) {
+    if (!alive_[node]) continue;
+    // New ids never exceed old ones, so moving down in id order overwrites only nodes
+    // already moved or removed.
+    const std::size_t to = renumbered[node];
+    points_[to] = points_[node];
+    parents_[to] = renumber(parents_[node]);
+    const Links& links = links_[node];
+    links_[to] = {renumber(links.first_child), renumber(links.last_child), renumber(links.next_sibling),
+                  renumber(links.previous_sibling)};
+    keys_[to] = keys_[node];
+    if (node < indexed_bound_) new_indexed_bound = to + 1;
+  }
+  points_.resize(live);
+  parents_.resize(live);
+  links_.resize(live);
+  keys_.resize(live);
+  alive_.assign(live, true);
+  root_ = renumbered[root_];
+  indexed_bound_ = new_indexed_bound;
+  return renumbered;
+}
+
+// The keys ascend with the node ids, removed nodes' included.
+std::size_t RrtTree::node_of_key(std::size_t key) const {
+  return static_cast<std::size_t>(std::lower_bound(keys_.begin(), keys_.end(), key) - keys_.begin());
 }
 
 // As the last child, as a list of children appends.
@@ -93,7 +134,7 @@ void RrtTree::index_new_nodes() const {
   if (indexed_bound_ == points_.size()) return;
   to_index_.clear();
   for (std::size_t node = indexed_bound_; node < points_.size(); ++node) {
-    if (alive_[node]) to_index_.push_back({node, points_[node]});
+    if (alive_[node]) to_index_.push_back({keys_[node], points_[node]});
   }
   index_->insert_many(to_index_);
   indexed_bound_ = points_.size();
@@ -103,6 +144,7 @@ std::vector<std::size_t> RrtTree::within(geometry::Point query, double radius) c
   index_new_nodes();
   std::vector<std::size_t> found;
   index_->within_radius(query, radius, found);
+  for (std::size_t& node : found) node = node_of_key(node);
   return found;
 }
 

@@ -1,7 +1,13 @@
 // A rapidly-exploring tree: nodes with parent and child links, and a nearest-neighbour
 // index over the nodes that counts the look-ups. Nodes can be removed with their
 // subtrees (DRRT, MP-RRT) and the tree re-rooted; node ids are never reused, so an id
-// names one point for the tree's lifetime.
+// names one point until the owner compacts the tree.
+//
+// Compaction renumbers the live nodes densely, keeping their order, so that a tree that
+// keeps losing and regaining nodes (MP-RRT's start tree, cut and merged every tick) has
+// storage for its live nodes rather than for every id it ever gave. The index keeps the
+// ids the nodes were added under, so it sees exactly what it would without compaction,
+// and ties still go to the node added first.
 //
 // The index learns of new nodes at the next query, all at once: copying a subtree in
 // (MP-RRT grafts whole trees every tick) then costs one bulk insertion rather than one
@@ -72,11 +78,17 @@ class RrtTree {
   std::vector<std::size_t> remove_subtree(std::size_t node);
   // Makes `node` the root by reversing the parent links on its way to the old root.
   void reroot(std::size_t node);
+  // Renumbers the live nodes 0 .. size() - 1 in the order of their ids; returns each old
+  // id's new id, no_parent for the removed ones.
+  std::vector<std::size_t> compact();
 
   std::size_t root() const { return root_; }
   // Ids run from 0 to id_bound() - 1; some may have been removed.
   std::size_t id_bound() const { return points_.size(); }
   std::size_t size() const { return live_count_; }
+  std::size_t removed_count() const { return points_.size() - live_count_; }
+  // A box holding every node's point, and perhaps those of removed nodes.
+  const geometry::Box& extent() const { return extent_; }
   bool contains(std::size_t node) const { return node < alive_.size() && alive_[node]; }
   geometry::Point point(std::size_t node) const { return points_[node]; }
   std::size_t parent(std::size_t node) const { return parents_[node]; }
@@ -84,7 +96,7 @@ class RrtTree {
   // The node closest to `query` (ties to the smallest id). Counts one look-up.
   std::size_t nearest(geometry::Point query) const {
     index_new_nodes();
-    return *index_->nearest(query);
+    return node_of_key(*index_->nearest(query));
   }
   // Nodes within `radius` of `query`, ascending. Counts one look-up.
   std::vector<std::size_t> within(geometry::Point query, double radius) const;
@@ -108,12 +120,17 @@ class RrtTree {
   void detach_from_parent(std::size_t node);
   // Inserts the live nodes added since the last query into the index.
   void index_new_nodes() const;
+  std::size_t node_of_key(std::size_t key) const;
 
   std::vector<geometry::Point> points_;
   std::vector<std::size_t> parents_;
   std::vector<Links> links_;
   std::vector<bool> alive_;
+  // The node's id in the index: the id it was added under, ascending with the node ids.
+  std::vector<std::size_t> keys_;
+  std::size_t next_key_ = 0;
   std::size_t live_count_ = 0;
+  geometry::Box extent_;
   std::size_t root_ = 0;
   std::unique_ptr<geometry::NearestNeighbors> index_;
   // Nodes below this id are in the index if live; the others wait for the next query.

@@ -20,8 +20,9 @@ std::vector<std::size_t> blocked_edges(const RrtTree& tree, const ChangedRegions
                                        const geometry::CollisionChecker& known,
                                        std::size_t new_edge_child = RrtTree::no_parent) {
   std::vector<std::size_t> blocked;
-  // Nothing changed but the robot's new edge: no need to walk the tree.
-  if (regions.empty()) {
+  // No change reaches the tree (no edge's box can meet a region that the box of all its
+  // points does not): only the robot's new edge needs a check, no walk.
+  if (regions.empty() || !regions.meet(tree.extent())) {
     if (new_edge_child != RrtTree::no_parent &&
         !known.is_free(geometry::Segment{tree.point(tree.parent(new_edge_child)), tree.point(new_edge_child)})) {
       blocked.push_back(new_edge_child);
@@ -69,6 +70,7 @@ void MpRrt::plan(const PlanningContext& context, const Budget& budget) {
     goal_tree_.emplace(context.goal, setup_.nearest_neighbors, setup_.lookups);
     ++restarts_;
   } else {
+    compact_start_tree();
     prune(context, prepend(context.robot));
   }
   bool connected = goal_node_.has_value();
@@ -84,6 +86,15 @@ void MpRrt::plan(const PlanningContext& context, const Budget& budget) {
 
 bool MpRrt::may_advance() const {
   return path_.size() > 1 && (advance_ == AdvanceWhile::disconnected || goal_node_.has_value());
+}
+
+void MpRrt::compact_start_tree() {
+  // Once removed nodes outnumber live ones, so that each compaction costs at most two
+  // steps per node removed since the last.
+  if (start_tree_->removed_count() <= start_tree_->size()) return;
+  const std::vector<std::size_t> renumbered = start_tree_->compact();
+  for (std::size_t& node : path_nodes_) node = renumbered[node];
+  if (goal_node_) goal_node_ = renumbered[*goal_node_];
 }
 
 std::size_t MpRrt::prepend(geometry::Point robot) {

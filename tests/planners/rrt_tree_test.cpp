@@ -72,6 +72,37 @@ TEST_CASE("children keep their order through removals and re-rooting", "[tree]")
   CHECK(tree.subtree(4) == std::vector<std::size_t>{4, 1, 3, 0, 6});
 }
 
+TEST_CASE("compaction renumbers the live nodes in order and keeps their links", "[tree]") {
+  LookupCounter lookups;
+  RrtTree tree = small_tree(lookups);
+  tree.add({1, 1}, 5);  // node 6, at node 2's point: a tie that node 2 wins
+  tree.remove_subtree(1);
+  CHECK(tree.removed_count() == 3);
+  // Live 0, 2, 5, 6 become 0, 1, 2, 3.
+  const std::size_t gone = RrtTree::no_parent;
+  CHECK(tree.compact() == std::vector<std::size_t>{0, gone, 1, gone, gone, 2, 3});
+  CHECK(tree.id_bound() == 4);
+  CHECK(tree.removed_count() == 0);
+  CHECK(tree.root() == 0);
+  CHECK(tree.point(1) == Point{1, 1});
+  CHECK(tree.point(2) == Point{2, 2});
+  CHECK(tree.parent(1) == 0);
+  CHECK(tree.parent(2) == 1);
+  CHECK(tree.parent(3) == 2);
+  CHECK(tree.subtree(0) == std::vector<std::size_t>{0, 1, 2, 3});
+  CHECK(tree.nearest({1, 1.1}) == 1);
+  CHECK(tree.nearest({-2, 2}) == 0);
+  CHECK(tree.within({1.5, 1.5}, 1) == std::vector<std::size_t>{1, 2, 3});
+  CHECK(tree.add({3, 0}, 1) == 4);
+  CHECK(tree.nearest({3, -1}) == 4);
+  tree.remove_subtree(2);
+  CHECK(tree.nearest({2, 2}) == 1);
+  tree.reroot(4);
+  CHECK(tree.compact() == std::vector<std::size_t>{0, 1, gone, gone, 2});
+  CHECK(tree.root() == 2);
+  CHECK(tree.branch(0) == std::vector<Point>{{0, 0}, {1, 1}, {3, 0}});
+}
+
 // The index learns of nodes at the next query, in bulk; its answers must be those of a
 // scan over the live nodes (ties to the smallest id) whatever was added, removed or
 // re-rooted in between. Points on a small grid make ties common.
@@ -103,6 +134,18 @@ TEST_CASE("a tree's queries match a scan of its live nodes through bulk growth a
         if (cut != tree.root()) tree.remove_subtree(cut);
       }
       if (round % 7 == 6) tree.reroot(live_nodes()[random() % tree.size()]);
+      // Renumbering keeps the nodes' order, so the scan's ties still go to the same nodes.
+      if (round % 3 == 1) {
+        const std::vector<std::size_t> before = live_nodes();
+        std::vector<Point> points;
+        for (const std::size_t node : before) points.push_back(tree.point(node));
+        const std::vector<std::size_t> renumbered = tree.compact();
+        for (std::size_t i = 0; i < before.size(); ++i) {
+          REQUIRE(renumbered[before[i]] == i);
+          REQUIRE(tree.point(i) == points[i]);
+        }
+        REQUIRE(tree.id_bound() == before.size());
+      }
       live = live_nodes();
       for (int query = 0; query < 20; ++query) {
         const Point at = some_point();
