@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "geometry/exact/box_ops.h"
+
 namespace replan::planners {
 
-RrtTree::RrtTree(geometry::Point root, geometry::NearestNeighborsKind kind, geometry::LookupCounter& lookups)
-    : index_(geometry::make_nearest_neighbors(kind, lookups)) {
+RrtTree::RrtTree(geometry::Point root, geometry::NearestNeighborsKind kind, geometry::LookupCounter& lookups,
+                 SubtreeExtents extents)
+    : keeps_extents_(extents == SubtreeExtents::kept), index_(geometry::make_nearest_neighbors(kind, lookups)) {
   add(root, no_parent);
 }
 
@@ -19,12 +22,56 @@ std::size_t RrtTree::add(geometry::Point point, std::size_t parent) {
   links_.emplace_back();
   alive_.push_back(true);
   keys_.push_back(next_key_++);
-  extent_ = node == 0 ? geometry::Box{point, point}
-                      : geometry::Box{{std::min(extent_.min.x, point.x), std::min(extent_.min.y, point.y)},
-                                      {std::max(extent_.max.x, point.x), std::max(extent_.max.y, point.y)}};
   ++live_count_;
   attach_to_parent(node, parent);
+  if (keeps_extents_) {
+    extents_.push_back(parent == no_parent ? geometry::Box{point, point}
+                                           : geometry::bounding_box(geometry::Segment{points_[parent], point}));
+  }
   return node;
+}
+
+namespace {
+
+geometry::Box joined(const geometry::Box& box, geometry::Point point) {
+  return {{std::min(box.min.x, point.x), std::min(box.min.y, point.y)},
+          {std::max(box.max.x, point.x), std::max(box.max.y, point.y)}};
+}
+
+geometry::Box joined(const geometry::Box& a, const geometry::Box& b) { return joined(joined(a, b.min), b.max); }
+
+bool holds(const geometry::Box& outer, const geometry::Box& inner) {
+  return geometry::contains(outer, inner.min) && geometry::contains(outer, inner.max);
+}
+
+}  // namespace
+
+// Newest first: a new node's parent is older (re-rooting extends first), so each new node
+// has its new children's boxes by the time it passes its own to its parent. Into an older
+// parent, the climb stops at the first box that holds it, as each holds its children's.
+void RrtTree::extend_by_new_nodes() const {
+  if (!keeps_extents_) return;
+  for (std::size_t node = points_.size(); node-- > extended_bound_;) {
+    if (!alive_[node]) continue;
+    const geometry::Box& box = extents_[node];
+    std::size_t above = parents_[node];
+    if (above == no_parent) continue;
+    if (above >= extended_bound_) {
+      extents_[above] = joined(extents_[above], box);
+      continue;
+    }
+    for (; above != no_parent && !holds(extents_[above], box); above = parents_[above]) {
+      extents_[above] = joined(extents_[above], box);
+    }
+  }
+  extended_bound_ = points_.size();
+}
+
+void RrtTree::recompute_extent(std::size_t node) {
+  geometry::Box extent{points_[node], points_[node]};
+  if (parents_[node] != no_parent) extent = joined(extent, points_[parents_[node]]);
+  for (const std::size_t child : children(node)) extent = joined(extent, extents_[child]);
+  extents_[node] = extent;
 }
 
 void RrtTree::reserve(std::size_t count) {
@@ -36,6 +83,7 @@ void RrtTree::reserve(std::size_t count) {
   links_.reserve(total);
   alive_.reserve(total);
   keys_.reserve(total);
+  if (keeps_extents_) extents_.reserve(total);
 }
 
 std::vector<std::size_t> RrtTree::remove_subtree(std::size_t node) {
@@ -53,6 +101,7 @@ std::vector<std::size_t> RrtTree::remove_subtree(std::size_t node) {
 
 void RrtTree::reroot(std::size_t node) {
   if (!contains(node)) throw std::invalid_argument("RrtTree::reroot: the node is not in the tree");
+  extend_by_new_nodes();
   std::size_t previous = no_parent;
   std::size_t current = node;
   while (current != no_parent) {
@@ -63,9 +112,15 @@ void RrtTree::reroot(std::size_t node) {
     current = next;
   }
   root_ = node;
+  // Only the subtrees along the reversed path changed: from the old root, now deepest,
+  // up to the new one.
+  if (keeps_extents_) {
+    for (current = previous; current != no_parent; current = parents_[current]) recompute_extent(current);
+  }
 }
 
 std::vector<std::size_t> RrtTree::compact() {
+  extend_by_new_nodes();
   std::vector<std::size_t> renumbered(points_.size(), no_parent);
   std::size_t live = 0;
   for (std::size_t node = 0; node < points_.size(); ++node) {
@@ -84,15 +139,18 @@ std::vector<std::size_t> RrtTree::compact() {
     links_[to] = {renumber(links.first_child), renumber(links.last_child), renumber(links.next_sibling),
                   renumber(links.previous_sibling)};
     keys_[to] = keys_[node];
+    if (keeps_extents_) extents_[to] = extents_[node];
     if (node < indexed_bound_) new_indexed_bound = to + 1;
   }
   points_.resize(live);
   parents_.resize(live);
   links_.resize(live);
   keys_.resize(live);
+  if (keeps_extents_) extents_.resize(live);
   alive_.assign(live, true);
   root_ = renumbered[root_];
   indexed_bound_ = new_indexed_bound;
+  extended_bound_ = live;
   return renumbered;
 }
 

@@ -9,6 +9,14 @@
 // ids the nodes were added under, so it sees exactly what it would without compaction,
 // and ties still go to the node added first.
 //
+// A tree may also keep, for each node, a box holding every edge of the node's subtree,
+// the node's own edge from its parent included: a walk that looks for edges meeting some
+// region then skips each subtree whose box meets none. The boxes are kept as supersets,
+// each holding its children's: they grow as nodes are added, are recomputed along the
+// path a re-rooting reverses, and do not shrink when nodes are removed. Like the index,
+// they learn of new nodes at the next question, all at once, so that a copied subtree
+// grows its ancestors' boxes once rather than once per node.
+//
 // The index learns of new nodes at the next query, all at once: copying a subtree in
 // (MP-RRT grafts whole trees every tick) then costs one bulk insertion rather than one
 // per node, and a tree that is never queried (MP-RRT's forest) or a node removed before
@@ -25,6 +33,8 @@
 #include "geometry/nearest/nearest_neighbors.h"
 
 namespace replan::planners {
+
+enum class SubtreeExtents { not_kept, kept };
 
 class RrtTree {
   struct Links;
@@ -68,7 +78,8 @@ class RrtTree {
     std::size_t first_;
   };
 
-  RrtTree(geometry::Point root, geometry::NearestNeighborsKind kind, geometry::LookupCounter& lookups);
+  RrtTree(geometry::Point root, geometry::NearestNeighborsKind kind, geometry::LookupCounter& lookups,
+          SubtreeExtents extents = SubtreeExtents::not_kept);
 
   std::size_t add(geometry::Point point, std::size_t parent);
   // Makes room for `count` more nodes, so that adding them does not reallocate.
@@ -87,8 +98,12 @@ class RrtTree {
   std::size_t id_bound() const { return points_.size(); }
   std::size_t size() const { return live_count_; }
   std::size_t removed_count() const { return points_.size() - live_count_; }
-  // A box holding every node's point, and perhaps those of removed nodes.
-  const geometry::Box& extent() const { return extent_; }
+  SubtreeExtents subtree_extents() const { return keeps_extents_ ? SubtreeExtents::kept : SubtreeExtents::not_kept; }
+  // Holds every edge of `node`'s subtree and the edge from its parent; only if kept.
+  const geometry::Box& subtree_extent(std::size_t node) const {
+    extend_by_new_nodes();
+    return extents_[node];
+  }
   bool contains(std::size_t node) const { return node < alive_.size() && alive_[node]; }
   geometry::Point point(std::size_t node) const { return points_[node]; }
   std::size_t parent(std::size_t node) const { return parents_[node]; }
@@ -121,6 +136,10 @@ class RrtTree {
   // Inserts the live nodes added since the last query into the index.
   void index_new_nodes() const;
   std::size_t node_of_key(std::size_t key) const;
+  // Grows the boxes by the nodes added since the last question.
+  void extend_by_new_nodes() const;
+  // From the points of `node` and its parent and its children's boxes.
+  void recompute_extent(std::size_t node);
 
   std::vector<geometry::Point> points_;
   std::vector<std::size_t> parents_;
@@ -130,7 +149,11 @@ class RrtTree {
   std::vector<std::size_t> keys_;
   std::size_t next_key_ = 0;
   std::size_t live_count_ = 0;
-  geometry::Box extent_;
+  bool keeps_extents_;
+  // Empty unless kept. At and above extended_bound_, a node's box holds only its own edge
+  // and its ancestors' do not hold it yet. Mutable as the boxes are a cache, like the index.
+  mutable std::vector<geometry::Box> extents_;
+  mutable std::size_t extended_bound_ = 0;
   std::size_t root_ = 0;
   std::unique_ptr<geometry::NearestNeighbors> index_;
   // Nodes below this id are in the index if live; the others wait for the next query.

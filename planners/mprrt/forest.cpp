@@ -6,7 +6,7 @@ namespace replan::planners {
 
 RrtTree copy_subtree(const RrtTree& source, std::size_t node, geometry::NearestNeighborsKind kind,
                      geometry::LookupCounter& lookups) {
-  RrtTree copy(source.point(node), kind, lookups);
+  RrtTree copy(source.point(node), kind, lookups, source.subtree_extents());
   graft_subtree(copy, copy.root(), source, node);
   return copy;
 }

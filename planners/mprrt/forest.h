@@ -16,7 +16,8 @@
 
 namespace replan::planners {
 
-// A tree of its own holding `node` and its descendants, rooted at `node`'s point.
+// A tree of its own holding `node` and its descendants, rooted at `node`'s point, keeping
+// subtree extents if `source` does.
 RrtTree copy_subtree(const RrtTree& source, std::size_t node, geometry::NearestNeighborsKind kind,
                      geometry::LookupCounter& lookups);
 

@@ -14,26 +14,34 @@
 namespace replan::planners {
 namespace {
 
-// The nodes whose edge from their parent is blocked now, parents before children.
-// `new_edge_child`'s edge is checked whatever the changes.
+// The nodes whose edge from their parent is blocked now, parents before children (in
+// the order of RrtTree::subtree). `new_edge_child`, a child of the root, has its edge
+// checked whatever the changes. If the tree keeps its subtree extents, the walk enters
+// only the subtrees whose box meets a region, the others holding no edge to check.
 std::vector<std::size_t> blocked_edges(const RrtTree& tree, const ChangedRegions& regions,
                                        const geometry::CollisionChecker& known,
                                        std::size_t new_edge_child = RrtTree::no_parent) {
   std::vector<std::size_t> blocked;
-  // No change reaches the tree (no edge's box can meet a region that the box of all its
-  // points does not): only the robot's new edge needs a check, no walk.
-  if (regions.empty() || !regions.meet(tree.extent())) {
+  if (regions.empty()) {
     if (new_edge_child != RrtTree::no_parent &&
         !known.is_free(geometry::Segment{tree.point(tree.parent(new_edge_child)), tree.point(new_edge_child)})) {
       blocked.push_back(new_edge_child);
     }
     return blocked;
   }
-  for (const std::size_t node : tree.subtree(tree.root())) {
-    if (node == tree.root()) continue;
-    const geometry::Segment edge{tree.point(tree.parent(node)), tree.point(node)};
-    if ((node == new_edge_child || regions.meet(geometry::bounding_box(edge))) && !known.is_free(edge)) {
-      blocked.push_back(node);
+  // Breadth first, the list itself the queue, as subtree() walks.
+  const bool pruned = tree.subtree_extents() == SubtreeExtents::kept;
+  std::vector<std::size_t> entered{tree.root()};
+  for (std::size_t next = 0; next < entered.size(); ++next) {
+    const std::size_t node = entered[next];
+    if (node != tree.root()) {
+      const geometry::Segment edge{tree.point(tree.parent(node)), tree.point(node)};
+      if ((node == new_edge_child || regions.meet(geometry::bounding_box(edge))) && !known.is_free(edge)) {
+        blocked.push_back(node);
+      }
+    }
+    for (const std::size_t child : tree.children(node)) {
+      if (!pruned || child == new_edge_child || regions.meet(tree.subtree_extent(child))) entered.push_back(child);
     }
   }
   return blocked;
@@ -66,11 +74,11 @@ MpRrt::MpRrt(PlannerSetup setup, const MpRrtParameters& parameters, AdvanceWhile
 
 void MpRrt::plan(const PlanningContext& context, const Budget& budget) {
   if (!start_tree_) {
-    start_tree_.emplace(context.robot, setup_.nearest_neighbors, setup_.lookups);
-    goal_tree_.emplace(context.goal, setup_.nearest_neighbors, setup_.lookups);
+    start_tree_.emplace(context.robot, setup_.nearest_neighbors, setup_.lookups, SubtreeExtents::kept);
+    goal_tree_.emplace(context.goal, setup_.nearest_neighbors, setup_.lookups, SubtreeExtents::kept);
     ++restarts_;
   } else {
-    compact_start_tree();
+    compact_search_trees();
     prune(context, prepend(context.robot));
   }
   bool connected = goal_node_.has_value();
@@ -88,9 +96,10 @@ bool MpRrt::may_advance() const {
   return path_.size() > 1 && (advance_ == AdvanceWhile::disconnected || goal_node_.has_value());
 }
 
-void MpRrt::compact_start_tree() {
+void MpRrt::compact_search_trees() {
   // Once removed nodes outnumber live ones, so that each compaction costs at most two
-  // steps per node removed since the last.
+  // steps per node removed since the last. No id of the goal tree is kept across ticks.
+  if (goal_tree_ && goal_tree_->removed_count() > goal_tree_->size()) goal_tree_->compact();
   if (start_tree_->removed_count() <= start_tree_->size()) return;
   const std::vector<std::size_t> renumbered = start_tree_->compact();
   for (std::size_t& node : path_nodes_) node = renumbered[node];
@@ -139,7 +148,7 @@ void MpRrt::prune(const PlanningContext& context, std::size_t new_edge_child) {
       forest_.save(*start_tree_, head);
       return;
     }
-    RrtTree piece(start_tree_->point(head), setup_.nearest_neighbors, setup_.lookups);
+    RrtTree piece(start_tree_->point(head), setup_.nearest_neighbors, setup_.lookups, SubtreeExtents::kept);
     const std::vector<GraftedNode> grafted = graft_subtree(piece, piece.root(), *start_tree_, head);
     piece.reroot(grafted_id(grafted, *goal_node_));
     goal_tree_ = std::move(piece);

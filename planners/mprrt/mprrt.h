@@ -81,9 +81,9 @@ class MpRrt final : public Planner {
   // Makes the robot's position the root; returns the child whose edge from it is new
   // (RrtTree::no_parent when the robot stands on a node).
   std::size_t prepend(geometry::Point robot);
-  // Renumbers the start tree's nodes densely when most of its ids are of removed nodes:
-  // each tick's cut and merge remove and re-add much of it.
-  void compact_start_tree();
+  // Renumbers a search tree's nodes densely when most of its ids are of removed nodes:
+  // each tick's cuts, grafts and merges remove and re-add much of the trees.
+  void compact_search_trees();
   void prune(const PlanningContext& context, std::size_t new_edge_child);
   // One iteration of the search; true once the goal is in the start tree.
   bool iterate(const PlanningContext& context);

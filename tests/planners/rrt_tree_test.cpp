@@ -167,3 +167,52 @@ TEST_CASE("a tree's queries match a scan of its live nodes through bulk growth a
     }
   }
 }
+
+// Each node's box must hold every edge below it and its own, checked from scratch after
+// each kind of change: single and bulk growth (the boxes learn of new nodes in bulk),
+// cuts, re-rooting and compaction.
+TEST_CASE("subtree extents hold every edge of their subtrees through growth, cuts and re-rooting", "[tree]") {
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> coordinate(-100, 100);
+  LookupCounter lookups;
+  RrtTree tree({0, 0}, NearestNeighborsKind::brute_force, lookups, replan::planners::SubtreeExtents::kept);
+  const auto live_nodes = [&tree] {
+    std::vector<std::size_t> live;
+    for (std::size_t node = 0; node < tree.id_bound(); ++node) {
+      if (tree.contains(node)) live.push_back(node);
+    }
+    return live;
+  };
+  const auto holds = [](const Box& box, Point p) {
+    return box.min.x <= p.x && p.x <= box.max.x && box.min.y <= p.y && p.y <= box.max.y;
+  };
+  std::size_t checked_edges = 0;
+  for (int round = 0; round < 80; ++round) {
+    std::vector<std::size_t> live = live_nodes();
+    // A burst grows from one node, as a graft does; single nodes land anywhere.
+    const std::size_t burst_at = live[random() % live.size()];
+    const int burst = round % 3 == 0 ? 40 : 1;
+    for (int i = 0; i < burst; ++i) {
+      const std::size_t parent = i == 0 ? burst_at : live[live.size() - 1 - random() % std::min<std::size_t>(i, 5)];
+      live.push_back(tree.add({coordinate(random), coordinate(random)}, round % 3 == 0 ? parent : burst_at));
+    }
+    if (round % 5 == 4) {
+      const std::size_t cut = live[random() % live.size()];
+      if (cut != tree.root()) tree.remove_subtree(cut);
+    }
+    // At times at the newest node: the path it reverses then runs through nodes whose
+    // boxes the tree has not learnt of yet.
+    if (round % 4 == 2) tree.reroot(live_nodes()[random() % tree.size()]);
+    if (round % 4 == 0 && tree.contains(live.back())) tree.reroot(live.back());
+    if (round % 9 == 8) tree.compact();
+    for (const std::size_t node : live_nodes()) {
+      const Box& box = tree.subtree_extent(node);
+      if (node != tree.root()) REQUIRE(holds(box, tree.point(tree.parent(node))));
+      for (const std::size_t below : tree.subtree(node)) {
+        REQUIRE(holds(box, tree.point(below)));
+        ++checked_edges;
+      }
+    }
+  }
+  CHECK(checked_edges > 10000);
+}
