@@ -13,6 +13,24 @@ RrtTree::RrtTree(geometry::Point root, geometry::NearestNeighborsKind kind, geom
   add(root, no_parent);
 }
 
+void RrtTree::restart(geometry::Point root, geometry::NearestNeighborsKind kind, SubtreeExtents extents) {
+  points_.clear();
+  parents_.clear();
+  links_.clear();
+  alive_.clear();
+  keys_.clear();
+  next_key_ = 0;
+  live_count_ = 0;
+  keeps_extents_ = extents == SubtreeExtents::kept;
+  extents_.clear();
+  extended_bound_ = 0;
+  root_ = 0;
+  // A new index: an emptied one may keep a layout that a new one would not have.
+  index_ = geometry::make_nearest_neighbors(kind, index_->counter());
+  indexed_bound_ = 0;
+  add(root, no_parent);
+}
+
 std::size_t RrtTree::add(geometry::Point point, std::size_t parent) {
   if (parent != no_parent && !contains(parent))
     throw std::invalid_argument("RrtTree::add: the parent is not in the tree");

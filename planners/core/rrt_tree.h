@@ -81,6 +81,9 @@ class RrtTree {
   RrtTree(geometry::Point root, geometry::NearestNeighborsKind kind, geometry::LookupCounter& lookups,
           SubtreeExtents extents = SubtreeExtents::not_kept);
 
+  // Empties the tree down to a new root, as if newly built, keeping only the capacity of
+  // its storage: a tree recycled so spares the allocations and page faults of a new one.
+  void restart(geometry::Point root, geometry::NearestNeighborsKind kind, SubtreeExtents extents);
   std::size_t add(geometry::Point point, std::size_t parent);
   // Makes room for `count` more nodes, so that adding them does not reallocate.
   void reserve(std::size_t count);

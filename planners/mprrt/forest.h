@@ -3,8 +3,9 @@
 // instead of growing them again. Bounded as in thesis §4.2: a piece under a minimum size
 // is cheaper to regrow than to keep checking, and a full forest drops its oldest tree.
 //
-// Also the two moves between the forest and the search trees that RrtTree lacks: copying
-// a subtree out into a tree of its own, and grafting one onto another tree.
+// Also the move between the forest and the search trees that RrtTree lacks: grafting a
+// subtree onto another tree. And as the forest and the search trees keep cutting trees
+// into new ones and dropping them, the forest keeps a few dropped trees for their storage.
 #pragma once
 
 #include <cstddef>
@@ -15,11 +16,6 @@
 #include "planners/core/rrt_tree.h"
 
 namespace replan::planners {
-
-// A tree of its own holding `node` and its descendants, rooted at `node`'s point, keeping
-// subtree extents if `source` does.
-RrtTree copy_subtree(const RrtTree& source, std::size_t node, geometry::NearestNeighborsKind kind,
-                     geometry::LookupCounter& lookups);
 
 struct GraftedNode {
   std::size_t source;
@@ -45,6 +41,12 @@ class Forest {
   RrtTree take(std::size_t index);
   // Removes every tree and returns them, oldest first.
   std::vector<RrtTree> take_all();
+  // A tree with just a root, built in a recycled tree's storage if one is kept.
+  RrtTree new_tree(geometry::Point root, geometry::NearestNeighborsKind kind, SubtreeExtents extents);
+  // Keeps a tree no longer needed for its storage, if fewer than max_spare_trees are kept.
+  void recycle(RrtTree tree);
+  // A tick makes a goal piece and a few forest pieces; more spares would only hold memory.
+  static constexpr std::size_t max_spare_trees = 4;
 
   std::size_t size() const { return trees_.size(); }
   bool empty() const { return trees_.empty(); }
@@ -58,6 +60,7 @@ class Forest {
   std::size_t min_tree_size_;
   geometry::LookupCounter* lookups_;
   std::deque<RrtTree> trees_;  // oldest first
+  std::vector<RrtTree> spare_trees_;
 };
 
 }  // namespace replan::planners

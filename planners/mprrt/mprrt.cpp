@@ -148,7 +148,7 @@ void MpRrt::prune(const PlanningContext& context, std::size_t new_edge_child) {
       forest_.save(*start_tree_, head);
       return;
     }
-    RrtTree piece(start_tree_->point(head), setup_.nearest_neighbors, setup_.lookups, SubtreeExtents::kept);
+    RrtTree piece = forest_.new_tree(start_tree_->point(head), setup_.nearest_neighbors, SubtreeExtents::kept);
     const std::vector<GraftedNode> grafted = graft_subtree(piece, piece.root(), *start_tree_, head);
     piece.reroot(grafted_id(grafted, *goal_node_));
     goal_tree_ = std::move(piece);
@@ -174,12 +174,13 @@ bool MpRrt::iterate(const PlanningContext& context) {
   const bool start_reached = from_start.result == ExtendResult::reached;
   const bool goal_reached = from_goal.result == ExtendResult::reached;
   if (forest_tree && (start_reached || goal_reached)) {
-    const RrtTree saved = forest_.take(*forest_tree);
+    RrtTree saved = forest_.take(*forest_tree);
     if (start_reached) {
       graft_subtree(*start_tree_, from_start.node, saved, saved.root());
     } else {
       graft_subtree(*goal_tree_, from_goal.node, saved, saved.root());
     }
+    forest_.recycle(std::move(saved));
   }
   if (start_reached && goal_reached) merge(from_start.node, from_goal.node);
   return goal_node_.has_value();
@@ -189,6 +190,7 @@ void MpRrt::merge(std::size_t start_node, std::size_t goal_tree_node) {
   const std::size_t goal = goal_tree_->root();
   goal_tree_->reroot(goal_tree_node);
   goal_node_ = grafted_id(graft_subtree(*start_tree_, start_node, *goal_tree_, goal_tree_node), goal);
+  forest_.recycle(std::move(*goal_tree_));
   goal_tree_.reset();
 }
 
