@@ -206,7 +206,10 @@ bool EpnPath::forget_near(const geometry::Box& region, Change change) {
     }
     // A segment through a static obstacle stays unfeasible whatever the moving ones do.
     if (change == Change::moved && node.segment_current && node.crosses_static) continue;
-    if (i + 1 < nodes_.size() && geometry::do_intersect(segment(i), region)) {
+    // The exact test only for segments whose bounding box reaches the region: most of a
+    // path is far from any one change.
+    if (i + 1 < nodes_.size() && geometry::overlaps(geometry::bounding_box(segment(i)), region) &&
+        geometry::do_intersect(segment(i), region)) {
       forget_segment(i);
       forgot = true;
     }
@@ -285,11 +288,6 @@ double EpnPath::clearance() const {
   double worst = 0;
   for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) worst = std::max(worst, nodes_[i].clearance_penalty);
   return worst;
-}
-
-bool is_better(const EpnPath& a, const EpnPath& b) {
-  if (a.feasible() != b.feasible()) return a.feasible();
-  return a.cost() < b.cost();
 }
 
 }  // namespace replan::planners

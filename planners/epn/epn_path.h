@@ -175,7 +175,11 @@ geometry::Box joined_box(const geometry::Box& a, const geometry::Box& b);
 double turn_angle(geometry::Point a, geometry::Point b, geometry::Point c);
 
 // Xiao's ranking: any feasible path is better than any unfeasible one; within each kind,
-// the smaller evaluation is better. Both must be evaluated.
-bool is_better(const EpnPath& a, const EpnPath& b);
+// the smaller evaluation is better. Both must be evaluated. Inline: selection and
+// replacement ask it many times a generation.
+inline bool is_better(const EpnPath& a, const EpnPath& b) {
+  if (a.feasible() != b.feasible()) return a.feasible();
+  return a.cost() < b.cost();
+}
 
 }  // namespace replan::planners
