@@ -16,8 +16,6 @@ std::size_t uniform_index(Random& random, std::size_t first, std::size_t last) {
   return first + static_cast<std::size_t>(random.below(last - first + 1));
 }
 
-std::size_t intermediate_nodes(const EpnPath& path) { return path.size() - 2; }
-
 // The nearest point strictly inside the open box the robot's centre may occupy.
 geometry::Point inside_free_bounds(geometry::Point p, const geometry::CollisionChecker& known) {
   const geometry::Box& bounds = known.free_bounds();
@@ -85,25 +83,6 @@ std::string_view to_string(EpnOperator op) {
       return "repair";
   }
   return "?";
-}
-
-bool can_apply(EpnOperator op, const EpnPath& parent) {
-  switch (op) {
-    case EpnOperator::crossover:
-      return true;
-    case EpnOperator::mutate_1:
-    case EpnOperator::smooth:
-      return parent.feasible() && intermediate_nodes(parent) >= 1;
-    case EpnOperator::insert_delete:
-    case EpnOperator::repair:
-      return !parent.feasible();
-    case EpnOperator::mutate_2:
-    case EpnOperator::delete_node:
-      return intermediate_nodes(parent) >= 1;
-    case EpnOperator::swap:
-      return intermediate_nodes(parent) >= 2;
-  }
-  return false;
 }
 
 std::array<EpnPath, 2> crossover(const EpnPath& first, const EpnPath& second, Random& random) {

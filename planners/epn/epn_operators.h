@@ -57,8 +57,27 @@ struct EpnOperatorTools {
 
 // Whether the operator can work on the evaluated parent: mutate_1 and smooth need a
 // feasible path with an intermediate node, insert-delete and repair an unfeasible path,
-// mutate_2 and delete an intermediate node, swap two; crossover takes any path.
-bool can_apply(EpnOperator op, const EpnPath& parent);
+// mutate_2 and delete an intermediate node, swap two; crossover takes any path. Inline:
+// every generation asks it of every individual.
+inline bool can_apply(EpnOperator op, const EpnPath& parent) {
+  const std::size_t intermediate_nodes = parent.size() - 2;
+  switch (op) {
+    case EpnOperator::crossover:
+      return true;
+    case EpnOperator::mutate_1:
+    case EpnOperator::smooth:
+      return parent.feasible() && intermediate_nodes >= 1;
+    case EpnOperator::insert_delete:
+    case EpnOperator::repair:
+      return !parent.feasible();
+    case EpnOperator::mutate_2:
+    case EpnOperator::delete_node:
+      return intermediate_nodes >= 1;
+    case EpnOperator::swap:
+      return intermediate_nodes >= 2;
+  }
+  return false;
+}
 
 // Cuts each parent in two at random and recombines the parts: the first part of `first`
 // with the second part of `second`, the first part of `second` with the second part of

@@ -116,13 +116,20 @@ void EpnPopulation::evaluate(const EpnEvaluator& evaluator) {
   }
 }
 
-std::size_t EpnPopulation::select(std::vector<std::size_t> candidates, Random& random) const {
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [&](std::size_t a, std::size_t b) { return is_better(individuals_[a].path, individuals_[b].path); });
+std::size_t EpnPopulation::select(std::vector<std::size_t>& candidates, Random& random) const {
   const std::size_t m = candidates.size();
   std::size_t pick = static_cast<std::size_t>(random.below(m * (m + 1) / 2));
   std::size_t rank = 0;
   while (pick >= m - rank) pick -= m - rank++;
+  // The candidate of that rank, best first and equals by index, as a stable sort of the
+  // ascending indices would place it; only that one is put in its place.
+  const auto ranks_before = [&](std::size_t a, std::size_t b) {
+    const EpnPath& first = individuals_[a].path;
+    const EpnPath& second = individuals_[b].path;
+    return is_better(first, second) || (!is_better(second, first) && a < b);
+  };
+  std::nth_element(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(rank), candidates.end(),
+                   ranks_before);
   return candidates[rank];
 }
 
@@ -161,11 +168,13 @@ std::optional<EpnGeneration> EpnPopulation::generation(const EpnEvaluator& evalu
   EpnGeneration result{op};
 
   if (op == EpnOperator::crossover) {
-    std::vector<std::size_t> everyone(individuals_.size());
-    std::iota(everyone.begin(), everyone.end(), std::size_t{0});
-    const std::size_t first = select(everyone, random);
-    everyone.erase(everyone.begin() + static_cast<std::ptrdiff_t>(first));
-    const std::size_t second = select(everyone, random);
+    candidates_.resize(individuals_.size());
+    std::iota(candidates_.begin(), candidates_.end(), std::size_t{0});
+    const std::size_t first = select(candidates_, random);
+    // The others, in ascending order again: select() reordered them.
+    std::iota(candidates_.begin(), candidates_.end(), std::size_t{0});
+    candidates_.erase(candidates_.begin() + static_cast<std::ptrdiff_t>(first));
+    const std::size_t second = select(candidates_, random);
     std::array<EpnPath, 2> children = crossover(individuals_[first].path, individuals_[second].path, random);
     for (EpnPath& child : children) child.evaluate(evaluator);
     const EpnPath& better_parent = is_better(individuals_[second].path, individuals_[first].path)
@@ -181,11 +190,11 @@ std::optional<EpnGeneration> EpnPopulation::generation(const EpnEvaluator& evalu
     return result;
   }
 
-  std::vector<std::size_t> suited;
+  candidates_.clear();
   for (std::size_t i = 0; i < individuals_.size(); ++i) {
-    if (can_apply(op, individuals_[i].path)) suited.push_back(i);
+    if (can_apply(op, individuals_[i].path)) candidates_.push_back(i);
   }
-  const std::size_t parent = select(std::move(suited), random);
+  const std::size_t parent = select(candidates_, random);
   const EpnOperatorTools tools{evaluator, random, settings_.operators};
   std::optional<EpnPath> child = apply_to_one(op, individuals_[parent].path, tools);
   if (!child) {
