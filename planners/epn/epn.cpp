@@ -84,12 +84,12 @@ void EpnNavigator::insert(const std::vector<geometry::Point>& path, const Planni
 void EpnNavigator::update(const PlanningContext& context, const Path& followed) {
   memo_.clear();
   const double grow = context.known.robot_half_size() + settings_.weights.desired_clearance + rounding_slack;
-  std::vector<std::pair<geometry::Box, EpnPath::Change>> regions;
+  std::vector<EpnPath::ChangedRegion> regions;
   for (const MovedObstacle& moved : context.changes.moved) {
-    regions.emplace_back(geometry::inflate(joined_box(moved.before, moved.after), grow), EpnPath::Change::moved);
+    regions.push_back({geometry::inflate(joined_box(moved.before, moved.after), grow), EpnPath::Change::moved});
   }
   for (const geometry::Obstacle& appeared : context.changes.appeared) {
-    regions.emplace_back(geometry::inflate(appeared.box, grow), EpnPath::Change::appeared);
+    regions.push_back({geometry::inflate(appeared.box, grow), EpnPath::Change::appeared});
   }
   // advance_robot() erased the waypoints it passed from the front of the path offered.
   std::vector<geometry::Point> passed;
@@ -99,10 +99,10 @@ void EpnNavigator::update(const PlanningContext& context, const Path& followed) 
   }
   for (EpnIndividual& individual : population_.individuals()) {
     follow_robot(individual.path, context.robot, passed);
-    for (const auto& [region, change] : regions) individual.path.forget_near(region, change);
+    individual.path.forget_near(regions);
     for (EpnPath& ancestor : individual.memory) {
       follow_robot(ancestor, context.robot, passed);
-      for (const auto& [region, change] : regions) ancestor.forget_near(region, change);
+      ancestor.forget_near(regions);
     }
   }
   population_.evaluate(EpnEvaluator(context.known, settings_.weights, &memo_));

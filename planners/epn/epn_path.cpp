@@ -196,22 +196,33 @@ void EpnPath::mark_segment_free(std::size_t i) {
   nodes_[i].segment_current = true;
 }
 
-bool EpnPath::forget_near(const geometry::Box& region, Change change) {
+bool EpnPath::forget_near(const std::vector<ChangedRegion>& regions) {
   bool forgot = false;
+  // Node by node, each against every region: a segment's bounding box is made once, and a
+  // state is forgotten at the first region that reaches it.
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    const Node& node = nodes_[i];
-    if (geometry::contains(region, node.point)) {
-      nodes_[i].point_current = false;
-      forgot = true;
+    Node& node = nodes_[i];
+    for (const ChangedRegion& region : regions) {
+      if (geometry::contains(region.box, node.point)) {
+        node.point_current = false;
+        forgot = true;
+        break;
+      }
     }
+    if (i + 1 == nodes_.size()) break;
+    const geometry::Segment here = segment(i);
+    const geometry::Box extent = geometry::bounding_box(here);
     // A segment through a static obstacle stays unfeasible whatever the moving ones do.
-    if (change == Change::moved && node.segment_current && node.crosses_static) continue;
-    // The exact test only for segments whose bounding box reaches the region: most of a
-    // path is far from any one change.
-    if (i + 1 < nodes_.size() && geometry::overlaps(geometry::bounding_box(segment(i)), region) &&
-        geometry::do_intersect(segment(i), region)) {
-      forget_segment(i);
-      forgot = true;
+    const bool only_appearing = node.segment_current && node.crosses_static;
+    for (const ChangedRegion& region : regions) {
+      if (only_appearing && region.change == Change::moved) continue;
+      // The exact test only where the bounding box reaches the region: most of a path is
+      // far from any one change.
+      if (geometry::overlaps(extent, region.box) && geometry::do_intersect(here, region.box)) {
+        forget_segment(i);
+        forgot = true;
+        break;
+      }
     }
   }
   if (forgot) evaluated_ = false;

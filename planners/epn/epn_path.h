@@ -139,9 +139,14 @@ class EpnPath {
   // measures its clearance.
   void mark_segment_free(std::size_t i);
   enum class Change { appeared, moved };
-  // Forgets the states that an obstacle appearing or moving inside `region` (a footprint
-  // grown by the robot's half-size and τ) may have changed; no check. True if it forgot any.
-  bool forget_near(const geometry::Box& region, Change change);
+  // A footprint grown by the robot's half-size and τ, and what happened inside it.
+  struct ChangedRegion {
+    geometry::Box box;
+    Change change;
+  };
+  // Forgets the states that obstacles appearing or moving inside the regions may have
+  // changed; no check. True if it forgot any.
+  bool forget_near(const std::vector<ChangedRegion>& regions);
   void forget_all();
 
   // Brings every state up to date with the evaluator's world, then both evaluations.

@@ -96,12 +96,12 @@ TEST_CASE("re-evaluation asks only about what an edit or a change of the world t
   CHECK(known.collision_checks() == 2);
 
   known.reset_collision_checks();
-  CHECK_FALSE(path.forget_near(Box{{130, 0}, {150, 20}}, EpnPath::Change::moved));
+  CHECK_FALSE(path.forget_near({{Box{{130, 0}, {150, 20}}, EpnPath::Change::moved}}));
   path.evaluate(EpnEvaluator(known, weights));
   CHECK(known.collision_checks() == 0);
 
   known.set_moving(10, Box{{130, 93}, {140, 99}});  // now on the second segment
-  CHECK(path.forget_near(Box{{125, 88}, {145, 100}}, EpnPath::Change::moved));
+  CHECK(path.forget_near({{Box{{125, 88}, {145, 100}}, EpnPath::Change::moved}}));
   path.evaluate(EpnEvaluator(known, weights));
   CHECK_FALSE(path.feasible());
   CHECK(path.node(1).crossings == 1);
@@ -114,10 +114,40 @@ TEST_CASE("a segment through a static wall is not counted again when a moving ob
   EpnPath path({{20, 50}, {80, 50}});
   path.evaluate(EpnEvaluator(known, weights));
   known.reset_collision_checks();
-  CHECK_FALSE(path.forget_near(Box{{40, 40}, {70, 60}}, EpnPath::Change::moved));
-  CHECK(path.forget_near(Box{{40, 40}, {70, 60}}, EpnPath::Change::appeared));
+  CHECK_FALSE(path.forget_near({{Box{{40, 40}, {70, 60}}, EpnPath::Change::moved}}));
+  CHECK(path.forget_near({{Box{{40, 40}, {70, 60}}, EpnPath::Change::appeared}}));
   path.evaluate(EpnEvaluator(known, weights));
   CHECK(known.collision_checks() == 2);
+}
+
+// Each region of one call forgets what it would alone: here only the free segment that a
+// moving obstacle's region reaches is walked again.
+TEST_CASE("changes given together each forget the segments they reach", "[epn]") {
+  CollisionChecker known = three_walls();
+  const EpnWeights weights = length_only();
+  // Through wall A, then up, then above every wall.
+  EpnPath path({{20, 50}, {80, 50}, {80, 95}, {280, 95}});
+  path.evaluate(EpnEvaluator(known, weights));
+  REQUIRE(path.node(0).crosses_static);
+  known.reset_collision_checks();
+  const std::vector<EpnPath::ChangedRegion> regions{{Box{{40, 40}, {70, 60}}, EpnPath::Change::moved},
+                                                    {Box{{75, 70}, {85, 80}}, EpnPath::Change::moved},
+                                                    {Box{{250, 0}, {260, 20}}, EpnPath::Change::appeared}};
+  CHECK(path.forget_near(regions));
+  CHECK_FALSE(path.evaluated());
+  path.evaluate(EpnEvaluator(known, weights));
+  CHECK(known.collision_checks() == 1);  // the walk along the free segment up
+
+  // An obstacle appearing where one moved: the segment through A is walked again (A, the rest).
+  known.reset_collision_checks();
+  CHECK(path.forget_near(
+      {{Box{{40, 40}, {70, 60}}, EpnPath::Change::moved}, {Box{{30, 45}, {35, 55}}, EpnPath::Change::appeared}}));
+  path.evaluate(EpnEvaluator(known, weights));
+  CHECK(known.collision_checks() == 2);
+
+  // Nothing near: nothing forgotten.
+  CHECK_FALSE(path.forget_near({{Box{{150, 20}, {160, 30}}, EpnPath::Change::moved}}));
+  CHECK(path.evaluated());
 }
 
 TEST_CASE("with a memo, a segment several paths share is asked about once", "[epn]") {
