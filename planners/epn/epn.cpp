@@ -117,29 +117,40 @@ void EpnNavigator::update(const PlanningContext& context, const Path& followed) 
 
 void EpnNavigator::evolve(const PlanningContext& context, const Budget& budget, Random& random) {
   const EpnEvaluator evaluator(context.known, settings_.weights, &memo_);
+  struct Standing {
+    bool feasible;
+    double cost;
+  };
+  const auto best_standing = [&] {
+    const EpnPath& best = population_.individuals()[population_.best()].path;
+    return Standing{best.feasible(), best.cost()};
+  };
+  // The best's standing after a generation is the next one's before it: only generations,
+  // new individuals and restarts change the population.
+  std::optional<Standing> after;
   while (!budget.exhausted()) {
     if (population_.size() < settings_.population.size) {
       EpnPath individual =
           random_individual(context.robot, context.goal, settings_.random_nodes, context.known, random);
       individual.evaluate(evaluator);
       population_.add(std::move(individual));
+      after.reset();
       continue;
     }
     if (resting()) return;
     unfeasible_generations_ = population_.has_feasible() ? 0 : unfeasible_generations_ + 1;
     if (settings_.restart_after && unfeasible_generations_ > *settings_.restart_after) {
       restart();
+      after.reset();
       continue;
     }
-    const EpnPath& best_before = population_.individuals()[population_.best()].path;
-    const bool was_feasible = best_before.feasible();
-    const double cost_before = best_before.cost();
+    const Standing before = after ? *after : best_standing();
     if (!population_.generation(evaluator, random)) return;
-    const EpnPath& best = population_.individuals()[population_.best()].path;
+    after = best_standing();
     // The best never gets worse: offspring only replace the worst.
     const bool gained =
-        (best.feasible() && !was_feasible) ||
-        (best.feasible() == was_feasible && best.cost() < cost_before - least_gain * std::abs(cost_before));
+        (after->feasible && !before.feasible) ||
+        (after->feasible == before.feasible && after->cost < before.cost - least_gain * std::abs(before.cost));
     idle_generations_ = gained ? 0 : idle_generations_ + 1;
   }
 }

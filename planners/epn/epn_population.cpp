@@ -116,21 +116,30 @@ void EpnPopulation::evaluate(const EpnEvaluator& evaluator) {
   }
 }
 
-std::size_t EpnPopulation::select(std::vector<std::size_t>& candidates, Random& random) const {
-  const std::size_t m = candidates.size();
+void EpnPopulation::gather_candidates(std::optional<EpnOperator> op, std::optional<std::size_t> excluded) {
+  candidates_.clear();
+  for (std::size_t i = 0; i < individuals_.size(); ++i) {
+    const EpnPath& path = individuals_[i].path;
+    if (i == excluded || (op && !can_apply(*op, path))) continue;
+    candidates_.push_back({i, path.feasible(), path.cost()});
+  }
+}
+
+std::size_t EpnPopulation::select(Random& random) {
+  const std::size_t m = candidates_.size();
   std::size_t pick = static_cast<std::size_t>(random.below(m * (m + 1) / 2));
   std::size_t rank = 0;
   while (pick >= m - rank) pick -= m - rank++;
-  // The candidate of that rank, best first and equals by index, as a stable sort of the
-  // ascending indices would place it; only that one is put in its place.
-  const auto ranks_before = [&](std::size_t a, std::size_t b) {
-    const EpnPath& first = individuals_[a].path;
-    const EpnPath& second = individuals_[b].path;
-    return is_better(first, second) || (!is_better(second, first) && a < b);
+  // The candidate of that rank in is_better's order, equals by index, as a stable sort of
+  // the ascending candidates would place it; only that one is put in its place.
+  const auto ranks_before = [](const Candidate& a, const Candidate& b) {
+    if (a.feasible != b.feasible) return a.feasible;
+    if (a.cost < b.cost) return true;
+    return !(b.cost < a.cost) && a.index < b.index;
   };
-  std::nth_element(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(rank), candidates.end(),
+  std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(rank), candidates_.end(),
                    ranks_before);
-  return candidates[rank];
+  return candidates_[rank].index;
 }
 
 std::vector<EpnPath> EpnPopulation::inherited_memory(const EpnIndividual& parent) const {
@@ -168,13 +177,10 @@ std::optional<EpnGeneration> EpnPopulation::generation(const EpnEvaluator& evalu
   EpnGeneration result{op};
 
   if (op == EpnOperator::crossover) {
-    candidates_.resize(individuals_.size());
-    std::iota(candidates_.begin(), candidates_.end(), std::size_t{0});
-    const std::size_t first = select(candidates_, random);
-    // The others, in ascending order again: select() reordered them.
-    std::iota(candidates_.begin(), candidates_.end(), std::size_t{0});
-    candidates_.erase(candidates_.begin() + static_cast<std::ptrdiff_t>(first));
-    const std::size_t second = select(candidates_, random);
+    gather_candidates(std::nullopt, std::nullopt);
+    const std::size_t first = select(random);
+    gather_candidates(std::nullopt, first);
+    const std::size_t second = select(random);
     std::array<EpnPath, 2> children = crossover(individuals_[first].path, individuals_[second].path, random);
     for (EpnPath& child : children) child.evaluate(evaluator);
     const EpnPath& better_parent = is_better(individuals_[second].path, individuals_[first].path)
@@ -190,11 +196,8 @@ std::optional<EpnGeneration> EpnPopulation::generation(const EpnEvaluator& evalu
     return result;
   }
 
-  candidates_.clear();
-  for (std::size_t i = 0; i < individuals_.size(); ++i) {
-    if (can_apply(op, individuals_[i].path)) candidates_.push_back(i);
-  }
-  const std::size_t parent = select(candidates_, random);
+  gather_candidates(op, std::nullopt);
+  const std::size_t parent = select(random);
   const EpnOperatorTools tools{evaluator, random, settings_.operators};
   std::optional<EpnPath> child = apply_to_one(op, individuals_[parent].path, tools);
   if (!child) {

@@ -109,8 +109,17 @@ class EpnPopulation {
 
  private:
   std::size_t worst(std::optional<std::size_t> spared = std::nullopt) const;
-  // Linear ranking among `candidates`, given in ascending order; reorders them.
-  std::size_t select(std::vector<std::size_t>& candidates, Random& random) const;
+  // An individual a parent may be chosen among, with its rank's keys at hand.
+  struct Candidate {
+    std::size_t index;
+    bool feasible;
+    double cost;
+  };
+  // Into candidates_, in ascending order: the individuals `op` can work on (all when
+  // none), but `excluded`.
+  void gather_candidates(std::optional<EpnOperator> op, std::optional<std::size_t> excluded);
+  // Linear ranking among candidates_; reorders them.
+  std::size_t select(Random& random);
   // What a child of `parent` remembers.
   std::vector<EpnPath> inherited_memory(const EpnIndividual& parent) const;
   // Replaces the worst individual (other than `spared`) by `child` unless the child is
@@ -121,7 +130,7 @@ class EpnPopulation {
   EpnPopulationSettings settings_;
   OperatorProbabilities probabilities_;
   std::vector<EpnIndividual> individuals_;
-  std::vector<std::size_t> candidates_;  // a generation's parents to select from, kept for its capacity
+  std::vector<Candidate> candidates_;  // kept for its capacity
 };
 
 // A random individual from `start` to `goal` (Xiao et al.'s initialisation): 1 to
