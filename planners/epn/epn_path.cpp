@@ -1,7 +1,9 @@
 #include "planners/epn/epn_path.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <tuple>
@@ -53,6 +55,13 @@ double turn_angle(geometry::Point a, geometry::Point b, geometry::Point c) {
 
 std::vector<ObstacleRegion> EpnEvaluator::obstacle_regions(const geometry::Segment& segment, std::size_t limit) const {
   std::vector<ObstacleRegion> regions;
+  obstacle_regions(segment, limit, regions);
+  return regions;
+}
+
+void EpnEvaluator::obstacle_regions(const geometry::Segment& segment, std::size_t limit,
+                                    std::vector<ObstacleRegion>& regions) const {
+  regions.clear();
   const double length = distance(segment.source, segment.target);
   double resume = 0;         // where the walk goes on, as a parameter of `segment`
   double previous_exit = 0;  // where it left the last rectangle
@@ -79,47 +88,45 @@ std::vector<ObstacleRegion> EpnEvaluator::obstacle_regions(const geometry::Segme
     resume = previous_exit + step_past_exit / length;
     if (resume >= 1) break;
   }
-  return regions;
 }
 
 std::size_t EpnSegmentMemo::Hash::operator()(const geometry::Segment& segment) const {
-  std::size_t hash = 0;
+  std::uint64_t hash = 0;
   for (const double coordinate : {segment.source.x, segment.source.y, segment.target.x, segment.target.y}) {
-    hash = hash * 0x9e3779b97f4a7c15ULL + std::hash<double>{}(coordinate);
+    // -0 and 0 are equal coordinates, so they hash alike.
+    const std::uint64_t bits = coordinate == 0 ? 0 : std::bit_cast<std::uint64_t>(coordinate);
+    hash = (hash ^ bits) * 0x9e3779b97f4a7c15ULL;
+    hash ^= hash >> 29;
   }
-  return hash;
+  return static_cast<std::size_t>(hash);
 }
 
-EpnSegmentMemo::Entry* EpnSegmentMemo::find(const geometry::Segment& segment) {
-  const auto found = entries_.find(segment);
-  return found == entries_.end() ? nullptr : &found->second;
-}
-
-EpnSegmentMemo::Entry& EpnSegmentMemo::insert(const geometry::Segment& segment, const Entry& entry) {
-  return entries_.insert_or_assign(segment, entry).first->second;
+std::pair<EpnSegmentMemo::Entry&, bool> EpnSegmentMemo::find_or_add(const geometry::Segment& segment) {
+  const auto [entry, added] = entries_.try_emplace(segment);
+  return {entry->second, added};
 }
 
 std::pair<std::size_t, bool> EpnEvaluator::crossings(const geometry::Segment& segment) const {
+  EpnSegmentMemo::Entry* entry = nullptr;
   if (memo_) {
-    if (const EpnSegmentMemo::Entry* known = memo_->find(segment)) return {known->crossings, known->crosses_static};
+    const auto [known, added] = memo_->find_or_add(segment);
+    if (!added) return {known.crossings, known.crosses_static};
+    entry = &known;
   }
-  const std::vector<ObstacleRegion> regions = obstacle_regions(segment);
-  const bool crosses_static =
-      std::any_of(regions.begin(), regions.end(), [](const ObstacleRegion& region) { return region.static_obstacle; });
-  if (memo_) memo_->insert(segment, {regions.size(), crosses_static, std::nullopt});
-  return {regions.size(), crosses_static};
+  obstacle_regions(segment, std::numeric_limits<std::size_t>::max(), regions_);
+  const bool crosses_static = std::any_of(regions_.begin(), regions_.end(),
+                                          [](const ObstacleRegion& region) { return region.static_obstacle; });
+  if (entry) *entry = {regions_.size(), crosses_static, std::nullopt};
+  return {regions_.size(), crosses_static};
 }
 
 double EpnEvaluator::clearance_penalty(const geometry::Segment& segment) const {
   if (weights_.clearance == 0) return 0;
-  EpnSegmentMemo::Entry* known = memo_ ? memo_->find(segment) : nullptr;
-  if (known && known->clearance_penalty) return *known->clearance_penalty;
+  // A segment first met here is free: only free segments are measured.
+  EpnSegmentMemo::Entry* entry = memo_ ? &memo_->find_or_add(segment).first : nullptr;
+  if (entry && entry->clearance_penalty) return *entry->clearance_penalty;
   const double penalty = measure_clearance_penalty(segment);
-  if (known) {
-    known->clearance_penalty = penalty;
-  } else if (memo_) {
-    memo_->insert(segment, {0, false, penalty});  // only free segments are measured
-  }
+  if (entry) entry->clearance_penalty = penalty;
   return penalty;
 }
 
@@ -283,14 +290,20 @@ double EpnPath::length() const {
 }
 
 double EpnPath::smoothness() const {
-  std::vector<geometry::Point> corners;
-  for (const Node& node : nodes_) {
-    if (corners.empty() || corners.back() != node.point) corners.push_back(node.point);
-  }
+  // Over the corners, the path with repeated nodes merged: the last two met, a and b.
   double sharpest = 0;
-  for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
-    const double shorter = std::min(distance(corners[i - 1], corners[i]), distance(corners[i], corners[i + 1]));
-    sharpest = std::max(sharpest, turn_angle(corners[i - 1], corners[i], corners[i + 1]) / shorter);
+  std::size_t corners = 0;
+  geometry::Point a{}, b{};
+  double ab = 0;
+  for (const Node& node : nodes_) {
+    const geometry::Point c = node.point;
+    if (corners > 0 && c == b) continue;
+    const double bc = corners > 0 ? distance(b, c) : 0;
+    if (corners >= 2) sharpest = std::max(sharpest, turn_angle(a, b, c) / std::min(ab, bc));
+    a = b;
+    b = c;
+    ab = bc;
+    ++corners;
   }
   return sharpest;
 }

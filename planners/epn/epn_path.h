@@ -27,6 +27,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <memory_resource>
 #include <optional>
 #include <unordered_map>
 #include <utility>
@@ -63,8 +64,8 @@ class EpnSegmentMemo {
     std::optional<double> clearance_penalty;  // once measured
   };
 
-  Entry* find(const geometry::Segment& segment);
-  Entry& insert(const geometry::Segment& segment, const Entry& entry);
+  // The segment's entry, and whether it is new (as default-constructed, to be filled in).
+  std::pair<Entry&, bool> find_or_add(const geometry::Segment& segment);
   // The world changed.
   void clear() { entries_.clear(); }
 
@@ -72,7 +73,10 @@ class EpnSegmentMemo {
   struct Hash {
     std::size_t operator()(const geometry::Segment& segment) const;
   };
-  std::unordered_map<geometry::Segment, Entry, Hash> entries_;
+  // Every tick fills the memo afresh: the pool keeps the entries' memory from one tick to
+  // the next instead of returning it to the heap.
+  std::pmr::unsynchronized_pool_resource pool_;
+  std::pmr::unordered_map<geometry::Segment, Entry, Hash> entries_{&pool_};
 };
 
 // The questions an evaluation or an operator asks of the known world, all counted; with a
@@ -86,6 +90,9 @@ class EpnEvaluator {
   // check per rectangle met, plus one if the segment's rest is free. Empty iff free.
   std::vector<ObstacleRegion> obstacle_regions(const geometry::Segment& segment,
                                                std::size_t limit = std::numeric_limits<std::size_t>::max()) const;
+  // The same, into `regions` (cleared first).
+  void obstacle_regions(const geometry::Segment& segment, std::size_t limit,
+                        std::vector<ObstacleRegion>& regions) const;
   // The segment's count of obstacle regions, and whether one is static.
   std::pair<std::size_t, bool> crossings(const geometry::Segment& segment) const;
   // Xiao's c_i of a free segment; no check when clearance has no weight.
@@ -102,6 +109,8 @@ class EpnEvaluator {
   const geometry::CollisionChecker& known_;
   EpnWeights weights_;
   EpnSegmentMemo* memo_;
+  // crossings() reuses its capacity rather than allocating for every segment it walks.
+  mutable std::vector<ObstacleRegion> regions_;
 };
 
 class EpnPath {
