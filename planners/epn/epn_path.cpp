@@ -175,6 +175,7 @@ std::vector<geometry::Point> EpnPath::points() const {
 void EpnPath::forget_segment(std::size_t i) {
   nodes_[i].segment_current = false;
   nodes_[i].clearance_current = false;
+  nodes_[i].length_current = false;
   evaluated_ = false;
 }
 
@@ -204,13 +205,21 @@ void EpnPath::mark_segment_free(std::size_t i) {
 }
 
 bool EpnPath::forget_near(const std::vector<ChangedRegion>& regions) {
+  // Only the regions that reach the path's bounding box can reach a node or a segment.
+  geometry::Box extent{nodes_.front().point, nodes_.front().point};
+  for (const Node& node : nodes_) extent = joined_box(extent, {node.point, node.point});
+  std::vector<const ChangedRegion*> near;
+  for (const ChangedRegion& region : regions) {
+    if (geometry::overlaps(extent, region.box)) near.push_back(&region);
+  }
+  if (near.empty()) return false;
   bool forgot = false;
-  // Node by node, each against every region: a segment's bounding box is made once, and a
-  // state is forgotten at the first region that reaches it.
+  // Node by node, each against every region near: a segment's bounding box is made once,
+  // and a state is forgotten at the first region that reaches it.
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     Node& node = nodes_[i];
-    for (const ChangedRegion& region : regions) {
-      if (geometry::contains(region.box, node.point)) {
+    for (const ChangedRegion* region : near) {
+      if (geometry::contains(region->box, node.point)) {
         node.point_current = false;
         forgot = true;
         break;
@@ -218,14 +227,14 @@ bool EpnPath::forget_near(const std::vector<ChangedRegion>& regions) {
     }
     if (i + 1 == nodes_.size()) break;
     const geometry::Segment here = segment(i);
-    const geometry::Box extent = geometry::bounding_box(here);
+    const geometry::Box bounds = geometry::bounding_box(here);
     // A segment through a static obstacle stays unfeasible whatever the moving ones do.
     const bool only_appearing = node.segment_current && node.crosses_static;
-    for (const ChangedRegion& region : regions) {
-      if (only_appearing && region.change == Change::moved) continue;
+    for (const ChangedRegion* region : near) {
+      if (only_appearing && region->change == Change::moved) continue;
       // The exact test only where the bounding box reaches the region: most of a path is
       // far from any one change.
-      if (geometry::overlaps(extent, region.box) && geometry::do_intersect(here, region.box)) {
+      if (geometry::overlaps(bounds, region->box) && geometry::do_intersect(here, region->box)) {
         forget_segment(i);
         forgot = true;
         break;
@@ -246,6 +255,10 @@ void EpnPath::evaluate(const EpnEvaluator& evaluator) {
   feasible_ = true;
   for (std::size_t i = 0; i < last; ++i) {
     Node& node = nodes_[i];
+    if (!node.length_current) {
+      node.length = distance(node.point, nodes_[i + 1].point);
+      node.length_current = true;
+    }
     if (!node.segment_current) {
       std::tie(node.crossings, node.crosses_static) = evaluator.crossings(segment(i));
       node.segment_current = true;
@@ -285,20 +298,21 @@ double EpnPath::intersections_per_unfeasible_segment() const {
 
 double EpnPath::length() const {
   double total = 0;
-  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) total += distance(nodes_[i].point, nodes_[i + 1].point);
+  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) total += nodes_[i].length;
   return total;
 }
 
 double EpnPath::smoothness() const {
   // Over the corners, the path with repeated nodes merged: the last two met, a and b.
+  // The node before c is b or b repeated, so the length of its segment is |bc|.
   double sharpest = 0;
   std::size_t corners = 0;
   geometry::Point a{}, b{};
   double ab = 0;
-  for (const Node& node : nodes_) {
-    const geometry::Point c = node.point;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const geometry::Point c = nodes_[i].point;
     if (corners > 0 && c == b) continue;
-    const double bc = corners > 0 ? distance(b, c) : 0;
+    const double bc = corners > 0 ? nodes_[i - 1].length : 0;
     if (corners >= 2) sharpest = std::max(sharpest, turn_angle(a, b, c) / std::min(ab, bc));
     a = b;
     b = c;

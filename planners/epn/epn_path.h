@@ -122,9 +122,11 @@ class EpnPath {
     std::size_t crossings = 0;     // obstacle regions the segment to the next node crosses
     bool crosses_static = false;   // one of them is static
     double clearance_penalty = 0;  // c_i of that segment, when it is free
+    double length = 0;             // of that segment: eq. 2.1 sums them, smooth(p) divides by them
     bool point_current = false;
     bool segment_current = false;
     bool clearance_current = false;
+    bool length_current = false;
   };
 
   // The robot's position first, the goal last; at least those two.
