@@ -313,7 +313,12 @@ double EpnPath::smoothness() const {
     const geometry::Point c = nodes_[i].point;
     if (corners > 0 && c == b) continue;
     const double bc = corners > 0 ? nodes_[i - 1].length : 0;
-    if (corners >= 2) sharpest = std::max(sharpest, turn_angle(a, b, c) / std::min(ab, bc));
+    // No turn exceeds pi < 4: a corner whose segments are too long to beat the sharpest so
+    // far is passed without its angle.
+    if (corners >= 2) {
+      const double shorter = std::min(ab, bc);
+      if (!(4 / shorter <= sharpest)) sharpest = std::max(sharpest, turn_angle(a, b, c) / shorter);
+    }
     a = b;
     b = c;
     ab = bc;
