@@ -69,20 +69,26 @@ EpnSettings epn_settings(const EpnParameters& parameters) {
 EpnNavigator::EpnNavigator(const EpnSettings& settings, Random& random)
     : settings_(settings), population_(settings.population, random) {}
 
+EpnEvaluator EpnNavigator::evaluator_for(const PlanningContext& context) {
+  return EpnEvaluator(context.known, settings_.weights, &memo_, &boxes_);
+}
+
 void EpnNavigator::seed(const std::vector<std::vector<geometry::Point>>& paths, const PlanningContext& context) {
   memo_.clear();
+  boxes_.file(context.known);
   for (const auto& path : paths) insert(path, context);
   seeded_ = true;
 }
 
 void EpnNavigator::insert(const std::vector<geometry::Point>& path, const PlanningContext& context) {
   EpnPath individual(path);
-  individual.evaluate(EpnEvaluator(context.known, settings_.weights, &memo_));
+  individual.evaluate(evaluator_for(context));
   population_.add(std::move(individual));
 }
 
 void EpnNavigator::update(const PlanningContext& context, const Path& followed) {
   memo_.clear();
+  boxes_.file(context.known);
   const double grow = context.known.robot_half_size() + settings_.weights.desired_clearance + rounding_slack;
   std::vector<EpnPath::ChangedRegion> regions;
   for (const MovedObstacle& moved : context.changes.moved) {
@@ -105,7 +111,7 @@ void EpnNavigator::update(const PlanningContext& context, const Path& followed) 
       ancestor.forget_near(regions);
     }
   }
-  population_.evaluate(EpnEvaluator(context.known, settings_.weights, &memo_));
+  population_.evaluate(evaluator_for(context));
   if (followed_) {
     const EpnPath& path = population_.individuals()[*followed_].path;
     if (!path.feasible() || path.clearance() > followed_clearance_) idle_generations_ = 0;
@@ -116,7 +122,7 @@ void EpnNavigator::update(const PlanningContext& context, const Path& followed) 
 }
 
 void EpnNavigator::evolve(const PlanningContext& context, const Budget& budget, Random& random) {
-  const EpnEvaluator evaluator(context.known, settings_.weights, &memo_);
+  const EpnEvaluator evaluator = evaluator_for(context);
   struct Standing {
     bool feasible;
     double cost;

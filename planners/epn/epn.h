@@ -88,10 +88,13 @@ class EpnNavigator {
   bool resting() const;
   // A new random population in place of one that has found nothing feasible for long.
   void restart();
+  // Evaluations with what is known of the world of the current tick.
+  EpnEvaluator evaluator_for(const PlanningContext& context);
 
   EpnSettings settings_;
   EpnPopulation population_;
-  EpnSegmentMemo memo_;  // for the world of the current tick
+  EpnSegmentMemo memo_;     // for the world of the current tick
+  EpnObstacleBoxes boxes_;  // filed for the world of the current tick
   bool seeded_ = false;
   std::vector<geometry::Point> offered_;
   std::optional<std::size_t> followed_;  // the individual offered

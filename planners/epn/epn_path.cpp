@@ -19,24 +19,23 @@ namespace {
 // exit point (about 1e-13 on maps of a thousand units), far below any rectangle's size.
 constexpr double step_past_exit = 1e-6;
 
-struct MetBox {
-  geometry::Box box;
-  bool static_obstacle;
-};
-
 // The configuration-space box of the obstacle a contact along `segment` names: a static
-// one is filed in a cell the segment crosses, else it is a moving one.
-std::optional<MetBox> box_of(const geometry::CollisionChecker& known, geometry::ObstacleId id,
-                             const geometry::Segment& segment) {
-  std::optional<MetBox> found;
+// one is filed in a cell the segment crosses, else it is a moving one. The table answers
+// for an id one obstacle carries; else the cells are searched.
+std::optional<FiledBox> box_of(const geometry::CollisionChecker& known, const EpnObstacleBoxes* boxes,
+                               geometry::ObstacleId id, const geometry::Segment& segment) {
+  if (boxes) {
+    if (const std::optional<FiledBox> filed = boxes->find(id)) return filed;
+  }
+  std::optional<FiledBox> found;
   known.static_obstacles().visit_candidates(segment, [&](const geometry::IndexedBox& candidate) {
     if (candidate.id != id) return false;
-    found = MetBox{candidate.box, true};
+    found = FiledBox{candidate.box, true};
     return true;
   });
   if (found) return found;
   for (const geometry::IndexedBox& moving : known.moving_obstacles().boxes()) {
-    if (moving.id == id) return MetBox{moving.box, false};
+    if (moving.id == id) return FiledBox{moving.box, false};
   }
   return std::nullopt;
 }
@@ -69,8 +68,8 @@ void EpnEvaluator::obstacle_regions(const geometry::Segment& segment, std::size_
     const geometry::Segment rest = resume == 0 ? segment : geometry::Segment{point_at(segment, resume), segment.target};
     const auto contact = known_.first_contact(rest);
     if (!contact) break;
-    const std::optional<MetBox> met =
-        contact->obstacle == geometry::map_boundary_id ? std::nullopt : box_of(known_, contact->obstacle, rest);
+    const std::optional<FiledBox> met =
+        contact->obstacle == geometry::map_boundary_id ? std::nullopt : box_of(known_, boxes_, contact->obstacle, rest);
     const double entry = resume + contact->parameter * (1 - resume);
     const bool continues_region = !regions.empty() && !regions.back().map_boundary && met &&
                                   (entry - previous_exit) * length <= 2 * step_past_exit;

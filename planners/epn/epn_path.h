@@ -35,6 +35,7 @@
 
 #include "geometry/collision/collision_checker.h"
 #include "geometry/exact/primitives.h"
+#include "planners/epn/epn_obstacle_boxes.h"
 
 namespace replan::planners {
 
@@ -83,8 +84,10 @@ class EpnSegmentMemo {
 // memo, a question already answered in this world is not asked again.
 class EpnEvaluator {
  public:
-  EpnEvaluator(const geometry::CollisionChecker& known, const EpnWeights& weights, EpnSegmentMemo* memo = nullptr)
-      : known_(known), weights_(weights), memo_(memo) {}
+  // With `boxes` filed for this world, a contact's box is looked up rather than searched.
+  EpnEvaluator(const geometry::CollisionChecker& known, const EpnWeights& weights, EpnSegmentMemo* memo = nullptr,
+               const EpnObstacleBoxes* boxes = nullptr)
+      : known_(known), weights_(weights), memo_(memo), boxes_(boxes) {}
 
   // The obstacle regions along the segment from its source, at most `limit` of them; one
   // check per rectangle met, plus one if the segment's rest is free. Empty iff free.
@@ -109,6 +112,7 @@ class EpnEvaluator {
   const geometry::CollisionChecker& known_;
   EpnWeights weights_;
   EpnSegmentMemo* memo_;
+  const EpnObstacleBoxes* boxes_;
   // crossings() reuses its capacity rather than allocating for every segment it walks.
   mutable std::vector<ObstacleRegion> regions_;
 };
