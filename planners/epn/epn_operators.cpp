@@ -127,7 +127,7 @@ std::optional<EpnPath> insert_delete(const EpnPath& parent, const EpnOperatorToo
   const double t = tools.random.uniform01();
   const geometry::Point on_segment{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y)};
   const double radius = std::max(distance(from, to) / 2, tools.settings.fine_tune_radius);
-  EpnPath child = parent;
+  EpnPath child = parent.copy_with_room(1);
   child.insert_node(segment + 1, sample_near(on_segment, radius, tools.evaluator.known(), tools.random));
   // Backwards, so that the indices still to visit stay put; the new node is not yet known.
   for (std::size_t i = child.size() - 2; i >= 1; --i) {
@@ -181,7 +181,7 @@ std::optional<EpnPath> smooth(const EpnPath& parent, const EpnOperatorTools& too
   };
   const geometry::Point before = towards(parent.point(i - 1));
   const geometry::Point after = towards(parent.point(i + 1));
-  EpnPath child = parent;
+  EpnPath child = parent.copy_with_room(1);
   child.move_node(i, before);
   child.insert_node(i + 1, after);
   return child;
@@ -211,7 +211,7 @@ std::optional<EpnPath> repair(const EpnPath& parent, const EpnOperatorTools& too
   }
   const std::vector<geometry::Point>& detour = take_left ? left : right;
   if (detour.size() <= 2) return std::nullopt;
-  EpnPath child = parent;
+  EpnPath child = parent.copy_with_room(detour.size() - 2);
   for (std::size_t k = 1; k + 1 < detour.size(); ++k) {
     child.insert_node(segment + k, inside_free_bounds(detour[k], tools.evaluator.known()));
   }

@@ -164,6 +164,16 @@ EpnPath EpnPath::joined(const EpnPath& head, std::size_t head_last, const EpnPat
   return path;
 }
 
+EpnPath EpnPath::copy_with_room(std::size_t extra) const {
+  EpnPath copy;
+  copy.nodes_.reserve(nodes_.size() + extra);
+  copy.nodes_ = nodes_;  // within the capacity reserved
+  copy.evaluated_ = evaluated_;
+  copy.feasible_ = feasible_;
+  copy.cost_ = cost_;
+  return copy;
+}
+
 std::vector<geometry::Point> EpnPath::points() const {
   std::vector<geometry::Point> points;
   points.reserve(nodes_.size());

@@ -138,6 +138,9 @@ class EpnPath {
   // Nodes [0, head_last] of `head` followed by nodes [tail_first, end) of `tail`: the
   // recombination of crossover. The states of the segments kept are kept.
   static EpnPath joined(const EpnPath& head, std::size_t head_last, const EpnPath& tail, std::size_t tail_first);
+  // A copy with room for `extra` more nodes, for an operator about to insert them: a plain
+  // copy has none, and the first insertion would move every node again.
+  EpnPath copy_with_room(std::size_t extra) const;
 
   std::size_t size() const { return nodes_.size(); }
   const Node& node(std::size_t i) const { return nodes_[i]; }

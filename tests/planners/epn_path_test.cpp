@@ -174,3 +174,21 @@ TEST_CASE("any feasible path is better than any unfeasible one", "[epn]") {
   CHECK_FALSE(is_better(short_unfeasible, long_feasible));
   CHECK(is_better(shorter_feasible, long_feasible));
 }
+
+TEST_CASE("a copy with room keeps the nodes, their states and the evaluation", "[epn]") {
+  CollisionChecker known = three_walls();
+  EpnPath path({{20, 50}, {80, 50}, {80, 95}, {280, 95}});
+  path.evaluate(EpnEvaluator(known, length_only()));
+  EpnPath copy = path.copy_with_room(3);
+  CHECK(copy.points() == path.points());
+  CHECK(copy.evaluated());
+  CHECK(copy.feasible() == path.feasible());
+  CHECK(copy.cost() == path.cost());
+  CHECK(copy.node(0).crossings == 1);  // wall A
+  // Its states are the original's: inserting a node re-evaluates only its two segments.
+  copy.insert_node(3, {180, 95});
+  known.reset_collision_checks();
+  copy.evaluate(EpnEvaluator(known, length_only()));
+  CHECK(known.collision_checks() == 2);
+  CHECK(copy.cost() == path.cost());
+}
