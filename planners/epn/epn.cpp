@@ -113,7 +113,7 @@ void EpnNavigator::update(const PlanningContext& context, const Path& followed) 
   }
   population_.evaluate(evaluator_for(context));
   if (followed_) {
-    const EpnPath& path = population_.individuals()[*followed_].path;
+    const EpnPath& path = population().individuals()[*followed_].path;
     if (!path.feasible() || path.clearance() > followed_clearance_) idle_generations_ = 0;
   }
   offered_.clear();
@@ -128,7 +128,8 @@ void EpnNavigator::evolve(const PlanningContext& context, const Budget& budget, 
     double cost;
   };
   const auto best_standing = [&] {
-    const EpnPath& best = population_.individuals()[population_.best()].path;
+    // Read through the const view: the mutable one would have the population rank afresh.
+    const EpnPath& best = population().individuals()[population_.best()].path;
     return Standing{best.feasible(), best.cost()};
   };
   // The best's standing after a generation is the next one's before it: only generations,
@@ -176,9 +177,9 @@ Path EpnNavigator::offer(geometry::Point robot) {
   offered_.clear();
   followed_.reset();
   if (population_.size() == 0) return Path({robot});
-  const bool keep_resting = resting_on_ && resting() && population_.individuals()[*resting_on_].path.feasible();
+  const bool keep_resting = resting_on_ && resting() && population().individuals()[*resting_on_].path.feasible();
   const std::size_t best = keep_resting ? *resting_on_ : population_.best();
-  const EpnPath& path = population_.individuals()[best].path;
+  const EpnPath& path = population().individuals()[best].path;
   if (!path.feasible()) return Path({robot});
   offered_ = path.points();
   followed_ = best;

@@ -73,26 +73,64 @@ EpnPopulation::EpnPopulation(const EpnPopulationSettings& settings, Random& rand
 void EpnPopulation::add(EpnPath path) {
   if (individuals_.size() < settings_.size) {
     individuals_.push_back({std::move(path), {}});
+    rerank(individuals_.size() - 1);
   } else {
-    individuals_[worst()] = {std::move(path), {}};
+    const std::size_t replaced = worst();
+    individuals_[replaced] = {std::move(path), {}};
+    rerank(replaced);
   }
 }
 
-std::size_t EpnPopulation::best() const {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < individuals_.size(); ++i) {
-    if (is_better(individuals_[i].path, individuals_[best].path)) best = i;
-  }
-  return best;
+void EpnPopulation::clear() {
+  individuals_.clear();
+  ranking_.clear();
+  ranked_ = true;
 }
+
+bool EpnPopulation::ranks_before(std::size_t a, std::size_t b) const {
+  const EpnPath& first = individuals_[a].path;
+  const EpnPath& second = individuals_[b].path;
+  return is_better(first, second) || (!is_better(second, first) && a < b);
+}
+
+const std::vector<std::size_t>& EpnPopulation::ranking() const {
+  if (!ranked_) {
+    ranking_.resize(individuals_.size());
+    std::iota(ranking_.begin(), ranking_.end(), std::size_t{0});
+    std::sort(ranking_.begin(), ranking_.end(), [this](std::size_t a, std::size_t b) { return ranks_before(a, b); });
+    ranked_ = true;
+  }
+  return ranking_;
+}
+
+void EpnPopulation::rerank(std::size_t i) {
+  if (!ranked_) return;  // sorted afresh when next asked
+  const auto held = std::find(ranking_.begin(), ranking_.end(), i);
+  if (held != ranking_.end()) ranking_.erase(held);
+  const auto place =
+      std::lower_bound(ranking_.begin(), ranking_.end(), i,
+                       [this](std::size_t ranked, std::size_t added) { return ranks_before(ranked, added); });
+  ranking_.insert(place, i);
+}
+
+// best() and worst() answer as the scans of the population did: the first index among
+// the equally best, and among the equally worst.
+std::size_t EpnPopulation::best() const { return ranking().front(); }
 
 std::size_t EpnPopulation::worst(std::optional<std::size_t> spared) const {
-  std::optional<std::size_t> worst;
-  for (std::size_t i = 0; i < individuals_.size(); ++i) {
-    if (i == spared) continue;
-    if (!worst || is_better(individuals_[*worst].path, individuals_[i].path)) worst = i;
+  const std::vector<std::size_t>& order = ranking();
+  std::size_t k = order.size() - 1;
+  if (order[k] == spared) --k;
+  const EpnPath& last = individuals_[order[k]].path;
+  std::size_t worst = order[k];
+  // Back over the equally worst, whose indices fall towards the front.
+  while (k-- > 0) {
+    if (order[k] == spared) continue;
+    const EpnPath& path = individuals_[order[k]].path;
+    if (is_better(path, last)) break;
+    worst = order[k];
   }
-  return *worst;
+  return worst;
 }
 
 bool EpnPopulation::has_feasible() const {
@@ -114,32 +152,22 @@ void EpnPopulation::evaluate(const EpnEvaluator& evaluator) {
     }
     if (is_better(*recalled, individual.path)) std::swap(*recalled, individual.path);
   }
+  ranked_ = false;
 }
 
 void EpnPopulation::gather_candidates(std::optional<EpnOperator> op, std::optional<std::size_t> excluded) {
   candidates_.clear();
-  for (std::size_t i = 0; i < individuals_.size(); ++i) {
-    const EpnPath& path = individuals_[i].path;
-    if (i == excluded || (op && !can_apply(*op, path))) continue;
-    candidates_.push_back({i, path.feasible(), path.cost()});
+  for (const std::size_t i : ranking()) {
+    if (i != excluded && (!op || can_apply(*op, individuals_[i].path))) candidates_.push_back(i);
   }
 }
 
-std::size_t EpnPopulation::select(Random& random) {
+std::size_t EpnPopulation::select(Random& random) const {
   const std::size_t m = candidates_.size();
   std::size_t pick = static_cast<std::size_t>(random.below(m * (m + 1) / 2));
   std::size_t rank = 0;
   while (pick >= m - rank) pick -= m - rank++;
-  // The candidate of that rank in is_better's order, equals by index, as a stable sort of
-  // the ascending candidates would place it; only that one is put in its place.
-  const auto ranks_before = [](const Candidate& a, const Candidate& b) {
-    if (a.feasible != b.feasible) return a.feasible;
-    if (a.cost < b.cost) return true;
-    return !(b.cost < a.cost) && a.index < b.index;
-  };
-  std::nth_element(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(rank), candidates_.end(),
-                   ranks_before);
-  return candidates_[rank].index;
+  return candidates_[rank];
 }
 
 std::vector<EpnPath> EpnPopulation::inherited_memory(const EpnIndividual& parent) const {
@@ -157,6 +185,7 @@ std::optional<std::size_t> EpnPopulation::replace_worst(EpnPath child, std::vect
   const std::size_t replaced = worst(spared);
   if (is_better(individuals_[replaced].path, child)) return std::nullopt;
   individuals_[replaced] = {std::move(child), std::move(memory)};
+  rerank(replaced);
   return replaced;
 }
 

@@ -89,11 +89,14 @@ class EpnPopulation {
   void add(EpnPath path);
   std::size_t size() const { return individuals_.size(); }
   // Drops every individual; the operator probabilities stay as they have adapted.
-  void clear() { individuals_.clear(); }
+  void clear();
   const std::vector<EpnIndividual>& individuals() const { return individuals_; }
   // Navigation edits individuals in place (new robot position, changes of the world);
-  // evaluate() then brings them up to date.
-  std::vector<EpnIndividual>& individuals() { return individuals_; }
+  // evaluate() then brings them up to date. The ranking is made afresh when next asked.
+  std::vector<EpnIndividual>& individuals() {
+    ranked_ = false;
+    return individuals_;
+  }
   // The best individual's index; the population is not empty and evaluated.
   std::size_t best() const;
   bool has_feasible() const;
@@ -109,17 +112,18 @@ class EpnPopulation {
 
  private:
   std::size_t worst(std::optional<std::size_t> spared = std::nullopt) const;
-  // An individual a parent may be chosen among, with its rank's keys at hand.
-  struct Candidate {
-    std::size_t index;
-    bool feasible;
-    double cost;
-  };
-  // Into candidates_, in ascending order: the individuals `op` can work on (all when
-  // none), but `excluded`.
+  // Whether individual a comes before b in the ranking: is_better, equals by index. A
+  // strict total order, so ranks are unique.
+  bool ranks_before(std::size_t a, std::size_t b) const;
+  // Every index, best first; sorted afresh after edits it did not see.
+  const std::vector<std::size_t>& ranking() const;
+  // Individual i is new or has changed: moves it to its rank.
+  void rerank(std::size_t i);
+  // Into candidates_, best first: the individuals `op` can work on (all when none), but
+  // `excluded`.
   void gather_candidates(std::optional<EpnOperator> op, std::optional<std::size_t> excluded);
-  // Linear ranking among candidates_; reorders them.
-  std::size_t select(Random& random);
+  // Linear ranking among candidates_.
+  std::size_t select(Random& random) const;
   // What a child of `parent` remembers.
   std::vector<EpnPath> inherited_memory(const EpnIndividual& parent) const;
   // Replaces the worst individual (other than `spared`) by `child` unless the child is
@@ -130,7 +134,11 @@ class EpnPopulation {
   EpnPopulationSettings settings_;
   OperatorProbabilities probabilities_;
   std::vector<EpnIndividual> individuals_;
-  std::vector<Candidate> candidates_;  // kept for its capacity
+  // The ranking, kept as individuals come and go, so that a generation finds the best,
+  // the worst and a parent of any rank without sorting or scanning the population.
+  mutable std::vector<std::size_t> ranking_;
+  mutable bool ranked_ = true;           // ranking_ holds every individual in order
+  std::vector<std::size_t> candidates_;  // kept for its capacity
 };
 
 // A random individual from `start` to `goal` (Xiao et al.'s initialisation): 1 to

@@ -122,6 +122,52 @@ TEST_CASE("an offspring replaces the worst individual", "[epn]") {
   CHECK(population.best() == 1);
 }
 
+// Truth by scanning the population: the best is the first index among the equally best,
+// the one replaced the first among the equally worst. Lengths of 10, 20 or 30 and walls
+// crossed once or twice give many ties.
+TEST_CASE("the best and the worst are the first of the equally best and worst", "[epn]") {
+  CollisionChecker known(Box{{0, 0}, {100, 100}}, 0);
+  known.add_static(Obstacle{0, Box{{50, 60}, {51, 95}}});
+  known.add_static(Obstacle{1, Box{{70, 60}, {71, 95}}});
+  const EpnEvaluator evaluator(known, length_only());
+  const auto random_path = [&](Random& random) {
+    const double length = 10.0 * static_cast<double>(1 + random.below(3));
+    const double y = random.chance(0.5) ? 30 : 80;  // below the walls, or through them
+    const double x = random.chance(0.5) ? 40 : 60;  // through one wall or two
+    EpnPath path({{x, y}, {x + length, y}});
+    path.evaluate(evaluator);
+    return path;
+  };
+  const auto first_of = [](const EpnPopulation& population, bool best) {
+    const auto& individuals = population.individuals();
+    std::size_t found = 0;
+    for (std::size_t i = 1; i < individuals.size(); ++i) {
+      const EpnPath& candidate = individuals[i].path;
+      const EpnPath& so_far = individuals[found].path;
+      if (best ? is_better(candidate, so_far) : is_better(so_far, candidate)) found = i;
+    }
+    return found;
+  };
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    EpnPopulationSettings settings;
+    settings.size = 8;
+    Random random(seed);
+    EpnPopulation population(settings, random);
+    for (std::size_t i = 0; i < settings.size; ++i) population.add(random_path(random));
+    for (int step = 0; step < 40; ++step) {
+      const EpnPopulation& view = population;
+      CHECK(population.best() == first_of(view, true));
+      const std::size_t worst = first_of(view, false);
+      EpnPath added = random_path(random);
+      const std::vector<Point> points = added.points();
+      population.add(std::move(added));
+      CHECK(view.individuals()[worst].path.points() == points);
+      // Edits in place: the ranking is made afresh.
+      if (step % 10 == 9) population.individuals();
+    }
+  }
+}
+
 TEST_CASE("with memory, an individual a change made unfeasible takes back its good ancestor", "[epn]") {
   CollisionChecker known(Box{{0, 0}, {100, 100}}, 0);
   const EpnEvaluator evaluator(known, length_only());
