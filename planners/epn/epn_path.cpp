@@ -217,9 +217,9 @@ bool EpnPath::forget_near(const std::vector<ChangedRegion>& regions) {
   // Only the regions that reach the path's bounding box can reach a node or a segment.
   geometry::Box extent{nodes_.front().point, nodes_.front().point};
   for (const Node& node : nodes_) extent = joined_box(extent, {node.point, node.point});
-  std::vector<const ChangedRegion*> near;
+  std::vector<ChangedRegion> near;  // copies, so the loops below read one array
   for (const ChangedRegion& region : regions) {
-    if (geometry::overlaps(extent, region.box)) near.push_back(&region);
+    if (geometry::overlaps(extent, region.box)) near.push_back(region);
   }
   if (near.empty()) return false;
   bool forgot = false;
@@ -227,8 +227,8 @@ bool EpnPath::forget_near(const std::vector<ChangedRegion>& regions) {
   // and a state is forgotten at the first region that reaches it.
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     Node& node = nodes_[i];
-    for (const ChangedRegion* region : near) {
-      if (geometry::contains(region->box, node.point)) {
+    for (const ChangedRegion& region : near) {
+      if (geometry::contains(region.box, node.point)) {
         node.point_current = false;
         forgot = true;
         break;
@@ -239,11 +239,11 @@ bool EpnPath::forget_near(const std::vector<ChangedRegion>& regions) {
     const geometry::Box bounds = geometry::bounding_box(here);
     // A segment through a static obstacle stays unfeasible whatever the moving ones do.
     const bool only_appearing = node.segment_current && node.crosses_static;
-    for (const ChangedRegion* region : near) {
-      if (only_appearing && region->change == Change::moved) continue;
+    for (const ChangedRegion& region : near) {
+      if (only_appearing && region.change == Change::moved) continue;
       // The exact test only where the bounding box reaches the region: most of a path is
       // far from any one change.
-      if (geometry::overlaps(bounds, region->box) && geometry::do_intersect(here, region->box)) {
+      if (geometry::overlaps(bounds, region.box) && geometry::do_intersect(here, region.box)) {
         forget_segment(i);
         forgot = true;
         break;
