@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "geometry/base/random.h"
+
 using namespace replan::geometry;
 using namespace replan::planners;
 
@@ -191,4 +193,34 @@ TEST_CASE("a copy with room keeps the nodes, their states and the evaluation", "
   copy.evaluate(EpnEvaluator(known, length_only()));
   CHECK(known.collision_checks() == 2);
   CHECK(copy.cost() == path.cost());
+}
+
+// From scratch: every corner of the path with repeated nodes merged, its turn over its
+// shorter segment. Random nodes on a coarse lattice give repeats, straight runs and turns
+// back.
+TEST_CASE("smooth(p) is the sharpest turn over its shorter segment at every corner", "[epn]") {
+  const CollisionChecker known(Box{{0, 0}, {100, 100}}, 0);
+  replan::Random random(11);
+  for (int trial = 0; trial < 500; ++trial) {
+    std::vector<Point> points;
+    const int nodes = 2 + static_cast<int>(random.below(10));
+    for (int i = 0; i < nodes; ++i) {
+      const double spacing = random.chance(0.5) ? 10 : 0.5;
+      points.push_back(
+          {5 + spacing * static_cast<double>(random.below(8)), 5 + spacing * static_cast<double>(random.below(8))});
+    }
+    EpnPath path(points);
+    path.evaluate(EpnEvaluator(known, length_only()));
+    std::vector<Point> corners;
+    for (const Point p : points) {
+      if (corners.empty() || corners.back() != p) corners.push_back(p);
+    }
+    double sharpest = 0;
+    for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
+      const double shorter = std::min(distance(corners[i - 1], corners[i]), distance(corners[i], corners[i + 1]));
+      sharpest = std::max(sharpest, turn_angle(corners[i - 1], corners[i], corners[i + 1]) / shorter);
+    }
+    INFO("trial " << trial);
+    CHECK(path.smoothness() == sharpest);
+  }
 }
