@@ -69,27 +69,33 @@ EpnSettings epn_settings(const EpnParameters& parameters) {
 EpnNavigator::EpnNavigator(const EpnSettings& settings, Random& random)
     : settings_(settings), population_(settings.population, random) {}
 
+EpnEvaluator EpnNavigator::evaluator_for(const PlanningContext& context) {
+  return EpnEvaluator(context.known, settings_.weights, &memo_, &boxes_);
+}
+
 void EpnNavigator::seed(const std::vector<std::vector<geometry::Point>>& paths, const PlanningContext& context) {
   memo_.clear();
+  boxes_.file(context.known);
   for (const auto& path : paths) insert(path, context);
   seeded_ = true;
 }
 
 void EpnNavigator::insert(const std::vector<geometry::Point>& path, const PlanningContext& context) {
   EpnPath individual(path);
-  individual.evaluate(EpnEvaluator(context.known, settings_.weights, &memo_));
+  individual.evaluate(evaluator_for(context));
   population_.add(std::move(individual));
 }
 
 void EpnNavigator::update(const PlanningContext& context, const Path& followed) {
   memo_.clear();
+  boxes_.file(context.known);
   const double grow = context.known.robot_half_size() + settings_.weights.desired_clearance + rounding_slack;
-  std::vector<std::pair<geometry::Box, EpnPath::Change>> regions;
+  std::vector<EpnPath::ChangedRegion> regions;
   for (const MovedObstacle& moved : context.changes.moved) {
-    regions.emplace_back(geometry::inflate(joined_box(moved.before, moved.after), grow), EpnPath::Change::moved);
+    regions.push_back({geometry::inflate(joined_box(moved.before, moved.after), grow), EpnPath::Change::moved});
   }
   for (const geometry::Obstacle& appeared : context.changes.appeared) {
-    regions.emplace_back(geometry::inflate(appeared.box, grow), EpnPath::Change::appeared);
+    regions.push_back({geometry::inflate(appeared.box, grow), EpnPath::Change::appeared});
   }
   // advance_robot() erased the waypoints it passed from the front of the path offered.
   std::vector<geometry::Point> passed;
@@ -99,15 +105,15 @@ void EpnNavigator::update(const PlanningContext& context, const Path& followed) 
   }
   for (EpnIndividual& individual : population_.individuals()) {
     follow_robot(individual.path, context.robot, passed);
-    for (const auto& [region, change] : regions) individual.path.forget_near(region, change);
+    individual.path.forget_near(regions);
     for (EpnPath& ancestor : individual.memory) {
       follow_robot(ancestor, context.robot, passed);
-      for (const auto& [region, change] : regions) ancestor.forget_near(region, change);
+      ancestor.forget_near(regions);
     }
   }
-  population_.evaluate(EpnEvaluator(context.known, settings_.weights, &memo_));
+  population_.evaluate(evaluator_for(context));
   if (followed_) {
-    const EpnPath& path = population_.individuals()[*followed_].path;
+    const EpnPath& path = population().individuals()[*followed_].path;
     if (!path.feasible() || path.clearance() > followed_clearance_) idle_generations_ = 0;
   }
   offered_.clear();
@@ -116,30 +122,42 @@ void EpnNavigator::update(const PlanningContext& context, const Path& followed) 
 }
 
 void EpnNavigator::evolve(const PlanningContext& context, const Budget& budget, Random& random) {
-  const EpnEvaluator evaluator(context.known, settings_.weights, &memo_);
+  const EpnEvaluator evaluator = evaluator_for(context);
+  struct Standing {
+    bool feasible;
+    double cost;
+  };
+  const auto best_standing = [&] {
+    // Read through the const view: the mutable one would have the population rank afresh.
+    const EpnPath& best = population().individuals()[population_.best()].path;
+    return Standing{best.feasible(), best.cost()};
+  };
+  // The best's standing after a generation is the next one's before it: only generations,
+  // new individuals and restarts change the population.
+  std::optional<Standing> after;
   while (!budget.exhausted()) {
     if (population_.size() < settings_.population.size) {
       EpnPath individual =
           random_individual(context.robot, context.goal, settings_.random_nodes, context.known, random);
       individual.evaluate(evaluator);
       population_.add(std::move(individual));
+      after.reset();
       continue;
     }
     if (resting()) return;
     unfeasible_generations_ = population_.has_feasible() ? 0 : unfeasible_generations_ + 1;
     if (settings_.restart_after && unfeasible_generations_ > *settings_.restart_after) {
       restart();
+      after.reset();
       continue;
     }
-    const EpnPath& best_before = population_.individuals()[population_.best()].path;
-    const bool was_feasible = best_before.feasible();
-    const double cost_before = best_before.cost();
+    const Standing before = after ? *after : best_standing();
     if (!population_.generation(evaluator, random)) return;
-    const EpnPath& best = population_.individuals()[population_.best()].path;
+    after = best_standing();
     // The best never gets worse: offspring only replace the worst.
     const bool gained =
-        (best.feasible() && !was_feasible) ||
-        (best.feasible() == was_feasible && best.cost() < cost_before - least_gain * std::abs(cost_before));
+        (after->feasible && !before.feasible) ||
+        (after->feasible == before.feasible && after->cost < before.cost - least_gain * std::abs(before.cost));
     idle_generations_ = gained ? 0 : idle_generations_ + 1;
   }
 }
@@ -159,9 +177,9 @@ Path EpnNavigator::offer(geometry::Point robot) {
   offered_.clear();
   followed_.reset();
   if (population_.size() == 0) return Path({robot});
-  const bool keep_resting = resting_on_ && resting() && population_.individuals()[*resting_on_].path.feasible();
+  const bool keep_resting = resting_on_ && resting() && population().individuals()[*resting_on_].path.feasible();
   const std::size_t best = keep_resting ? *resting_on_ : population_.best();
-  const EpnPath& path = population_.individuals()[best].path;
+  const EpnPath& path = population().individuals()[best].path;
   if (!path.feasible()) return Path({robot});
   offered_ = path.points();
   followed_ = best;

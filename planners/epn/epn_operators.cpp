@@ -16,8 +16,6 @@ std::size_t uniform_index(Random& random, std::size_t first, std::size_t last) {
   return first + static_cast<std::size_t>(random.below(last - first + 1));
 }
 
-std::size_t intermediate_nodes(const EpnPath& path) { return path.size() - 2; }
-
 // The nearest point strictly inside the open box the robot's centre may occupy.
 geometry::Point inside_free_bounds(geometry::Point p, const geometry::CollisionChecker& known) {
   const geometry::Box& bounds = known.free_bounds();
@@ -87,25 +85,6 @@ std::string_view to_string(EpnOperator op) {
   return "?";
 }
 
-bool can_apply(EpnOperator op, const EpnPath& parent) {
-  switch (op) {
-    case EpnOperator::crossover:
-      return true;
-    case EpnOperator::mutate_1:
-    case EpnOperator::smooth:
-      return parent.feasible() && intermediate_nodes(parent) >= 1;
-    case EpnOperator::insert_delete:
-    case EpnOperator::repair:
-      return !parent.feasible();
-    case EpnOperator::mutate_2:
-    case EpnOperator::delete_node:
-      return intermediate_nodes(parent) >= 1;
-    case EpnOperator::swap:
-      return intermediate_nodes(parent) >= 2;
-  }
-  return false;
-}
-
 std::array<EpnPath, 2> crossover(const EpnPath& first, const EpnPath& second, Random& random) {
   // The first part keeps at least the robot's node, the second at least the goal.
   const std::size_t first_cut = uniform_index(random, 0, first.size() - 2);
@@ -148,7 +127,7 @@ std::optional<EpnPath> insert_delete(const EpnPath& parent, const EpnOperatorToo
   const double t = tools.random.uniform01();
   const geometry::Point on_segment{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y)};
   const double radius = std::max(distance(from, to) / 2, tools.settings.fine_tune_radius);
-  EpnPath child = parent;
+  EpnPath child = parent.copy_with_room(1);
   child.insert_node(segment + 1, sample_near(on_segment, radius, tools.evaluator.known(), tools.random));
   // Backwards, so that the indices still to visit stay put; the new node is not yet known.
   for (std::size_t i = child.size() - 2; i >= 1; --i) {
@@ -202,7 +181,7 @@ std::optional<EpnPath> smooth(const EpnPath& parent, const EpnOperatorTools& too
   };
   const geometry::Point before = towards(parent.point(i - 1));
   const geometry::Point after = towards(parent.point(i + 1));
-  EpnPath child = parent;
+  EpnPath child = parent.copy_with_room(1);
   child.move_node(i, before);
   child.insert_node(i + 1, after);
   return child;
@@ -232,7 +211,7 @@ std::optional<EpnPath> repair(const EpnPath& parent, const EpnOperatorTools& too
   }
   const std::vector<geometry::Point>& detour = take_left ? left : right;
   if (detour.size() <= 2) return std::nullopt;
-  EpnPath child = parent;
+  EpnPath child = parent.copy_with_room(detour.size() - 2);
   for (std::size_t k = 1; k + 1 < detour.size(); ++k) {
     child.insert_node(segment + k, inside_free_bounds(detour[k], tools.evaluator.known()));
   }

@@ -1,7 +1,9 @@
 #include "planners/epn/epn_path.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <tuple>
@@ -17,24 +19,23 @@ namespace {
 // exit point (about 1e-13 on maps of a thousand units), far below any rectangle's size.
 constexpr double step_past_exit = 1e-6;
 
-struct MetBox {
-  geometry::Box box;
-  bool static_obstacle;
-};
-
 // The configuration-space box of the obstacle a contact along `segment` names: a static
-// one is filed in a cell the segment crosses, else it is a moving one.
-std::optional<MetBox> box_of(const geometry::CollisionChecker& known, geometry::ObstacleId id,
-                             const geometry::Segment& segment) {
-  std::optional<MetBox> found;
+// one is filed in a cell the segment crosses, else it is a moving one. The table answers
+// for an id one obstacle carries; else the cells are searched.
+std::optional<FiledBox> box_of(const geometry::CollisionChecker& known, const EpnObstacleBoxes* boxes,
+                               geometry::ObstacleId id, const geometry::Segment& segment) {
+  if (boxes) {
+    if (const std::optional<FiledBox> filed = boxes->find(id)) return filed;
+  }
+  std::optional<FiledBox> found;
   known.static_obstacles().visit_candidates(segment, [&](const geometry::IndexedBox& candidate) {
     if (candidate.id != id) return false;
-    found = MetBox{candidate.box, true};
+    found = FiledBox{candidate.box, true};
     return true;
   });
   if (found) return found;
   for (const geometry::IndexedBox& moving : known.moving_obstacles().boxes()) {
-    if (moving.id == id) return MetBox{moving.box, false};
+    if (moving.id == id) return FiledBox{moving.box, false};
   }
   return std::nullopt;
 }
@@ -53,6 +54,13 @@ double turn_angle(geometry::Point a, geometry::Point b, geometry::Point c) {
 
 std::vector<ObstacleRegion> EpnEvaluator::obstacle_regions(const geometry::Segment& segment, std::size_t limit) const {
   std::vector<ObstacleRegion> regions;
+  obstacle_regions(segment, limit, regions);
+  return regions;
+}
+
+void EpnEvaluator::obstacle_regions(const geometry::Segment& segment, std::size_t limit,
+                                    std::vector<ObstacleRegion>& regions) const {
+  regions.clear();
   const double length = distance(segment.source, segment.target);
   double resume = 0;         // where the walk goes on, as a parameter of `segment`
   double previous_exit = 0;  // where it left the last rectangle
@@ -60,8 +68,8 @@ std::vector<ObstacleRegion> EpnEvaluator::obstacle_regions(const geometry::Segme
     const geometry::Segment rest = resume == 0 ? segment : geometry::Segment{point_at(segment, resume), segment.target};
     const auto contact = known_.first_contact(rest);
     if (!contact) break;
-    const std::optional<MetBox> met =
-        contact->obstacle == geometry::map_boundary_id ? std::nullopt : box_of(known_, contact->obstacle, rest);
+    const std::optional<FiledBox> met =
+        contact->obstacle == geometry::map_boundary_id ? std::nullopt : box_of(known_, boxes_, contact->obstacle, rest);
     const double entry = resume + contact->parameter * (1 - resume);
     const bool continues_region = !regions.empty() && !regions.back().map_boundary && met &&
                                   (entry - previous_exit) * length <= 2 * step_past_exit;
@@ -79,47 +87,45 @@ std::vector<ObstacleRegion> EpnEvaluator::obstacle_regions(const geometry::Segme
     resume = previous_exit + step_past_exit / length;
     if (resume >= 1) break;
   }
-  return regions;
 }
 
 std::size_t EpnSegmentMemo::Hash::operator()(const geometry::Segment& segment) const {
-  std::size_t hash = 0;
+  std::uint64_t hash = 0;
   for (const double coordinate : {segment.source.x, segment.source.y, segment.target.x, segment.target.y}) {
-    hash = hash * 0x9e3779b97f4a7c15ULL + std::hash<double>{}(coordinate);
+    // -0 and 0 are equal coordinates, so they hash alike.
+    const std::uint64_t bits = coordinate == 0 ? 0 : std::bit_cast<std::uint64_t>(coordinate);
+    hash = (hash ^ bits) * 0x9e3779b97f4a7c15ULL;
+    hash ^= hash >> 29;
   }
-  return hash;
+  return static_cast<std::size_t>(hash);
 }
 
-EpnSegmentMemo::Entry* EpnSegmentMemo::find(const geometry::Segment& segment) {
-  const auto found = entries_.find(segment);
-  return found == entries_.end() ? nullptr : &found->second;
-}
-
-EpnSegmentMemo::Entry& EpnSegmentMemo::insert(const geometry::Segment& segment, const Entry& entry) {
-  return entries_.insert_or_assign(segment, entry).first->second;
+std::pair<EpnSegmentMemo::Entry&, bool> EpnSegmentMemo::find_or_add(const geometry::Segment& segment) {
+  const auto [entry, added] = entries_.try_emplace(segment);
+  return {entry->second, added};
 }
 
 std::pair<std::size_t, bool> EpnEvaluator::crossings(const geometry::Segment& segment) const {
+  EpnSegmentMemo::Entry* entry = nullptr;
   if (memo_) {
-    if (const EpnSegmentMemo::Entry* known = memo_->find(segment)) return {known->crossings, known->crosses_static};
+    const auto [known, added] = memo_->find_or_add(segment);
+    if (!added) return {known.crossings, known.crosses_static};
+    entry = &known;
   }
-  const std::vector<ObstacleRegion> regions = obstacle_regions(segment);
-  const bool crosses_static =
-      std::any_of(regions.begin(), regions.end(), [](const ObstacleRegion& region) { return region.static_obstacle; });
-  if (memo_) memo_->insert(segment, {regions.size(), crosses_static, std::nullopt});
-  return {regions.size(), crosses_static};
+  obstacle_regions(segment, std::numeric_limits<std::size_t>::max(), regions_);
+  const bool crosses_static = std::any_of(regions_.begin(), regions_.end(),
+                                          [](const ObstacleRegion& region) { return region.static_obstacle; });
+  if (entry) *entry = {regions_.size(), crosses_static, std::nullopt};
+  return {regions_.size(), crosses_static};
 }
 
 double EpnEvaluator::clearance_penalty(const geometry::Segment& segment) const {
   if (weights_.clearance == 0) return 0;
-  EpnSegmentMemo::Entry* known = memo_ ? memo_->find(segment) : nullptr;
-  if (known && known->clearance_penalty) return *known->clearance_penalty;
+  // A segment first met here is free: only free segments are measured.
+  EpnSegmentMemo::Entry* entry = memo_ ? &memo_->find_or_add(segment).first : nullptr;
+  if (entry && entry->clearance_penalty) return *entry->clearance_penalty;
   const double penalty = measure_clearance_penalty(segment);
-  if (known) {
-    known->clearance_penalty = penalty;
-  } else if (memo_) {
-    memo_->insert(segment, {0, false, penalty});  // only free segments are measured
-  }
+  if (entry) entry->clearance_penalty = penalty;
   return penalty;
 }
 
@@ -158,6 +164,16 @@ EpnPath EpnPath::joined(const EpnPath& head, std::size_t head_last, const EpnPat
   return path;
 }
 
+EpnPath EpnPath::copy_with_room(std::size_t extra) const {
+  EpnPath copy;
+  copy.nodes_.reserve(nodes_.size() + extra);
+  copy.nodes_ = nodes_;  // within the capacity reserved
+  copy.evaluated_ = evaluated_;
+  copy.feasible_ = feasible_;
+  copy.cost_ = cost_;
+  return copy;
+}
+
 std::vector<geometry::Point> EpnPath::points() const {
   std::vector<geometry::Point> points;
   points.reserve(nodes_.size());
@@ -168,6 +184,7 @@ std::vector<geometry::Point> EpnPath::points() const {
 void EpnPath::forget_segment(std::size_t i) {
   nodes_[i].segment_current = false;
   nodes_[i].clearance_current = false;
+  nodes_[i].length_current = false;
   evaluated_ = false;
 }
 
@@ -196,19 +213,41 @@ void EpnPath::mark_segment_free(std::size_t i) {
   nodes_[i].segment_current = true;
 }
 
-bool EpnPath::forget_near(const geometry::Box& region, Change change) {
+bool EpnPath::forget_near(const std::vector<ChangedRegion>& regions) {
+  // Only the regions that reach the path's bounding box can reach a node or a segment.
+  geometry::Box extent{nodes_.front().point, nodes_.front().point};
+  for (const Node& node : nodes_) extent = joined_box(extent, {node.point, node.point});
+  std::vector<ChangedRegion> near;  // copies, so the loops below read one array
+  for (const ChangedRegion& region : regions) {
+    if (geometry::overlaps(extent, region.box)) near.push_back(region);
+  }
+  if (near.empty()) return false;
   bool forgot = false;
+  // Node by node, each against every region near: a segment's bounding box is made once,
+  // and a state is forgotten at the first region that reaches it.
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    const Node& node = nodes_[i];
-    if (geometry::contains(region, node.point)) {
-      nodes_[i].point_current = false;
-      forgot = true;
+    Node& node = nodes_[i];
+    for (const ChangedRegion& region : near) {
+      if (geometry::contains(region.box, node.point)) {
+        node.point_current = false;
+        forgot = true;
+        break;
+      }
     }
+    if (i + 1 == nodes_.size()) break;
+    const geometry::Segment here = segment(i);
+    const geometry::Box bounds = geometry::bounding_box(here);
     // A segment through a static obstacle stays unfeasible whatever the moving ones do.
-    if (change == Change::moved && node.segment_current && node.crosses_static) continue;
-    if (i + 1 < nodes_.size() && geometry::do_intersect(segment(i), region)) {
-      forget_segment(i);
-      forgot = true;
+    const bool only_appearing = node.segment_current && node.crosses_static;
+    for (const ChangedRegion& region : near) {
+      if (only_appearing && region.change == Change::moved) continue;
+      // The exact test only where the bounding box reaches the region: most of a path is
+      // far from any one change.
+      if (geometry::overlaps(bounds, region.box) && geometry::do_intersect(here, region.box)) {
+        forget_segment(i);
+        forgot = true;
+        break;
+      }
     }
   }
   if (forgot) evaluated_ = false;
@@ -225,6 +264,10 @@ void EpnPath::evaluate(const EpnEvaluator& evaluator) {
   feasible_ = true;
   for (std::size_t i = 0; i < last; ++i) {
     Node& node = nodes_[i];
+    if (!node.length_current) {
+      node.length = distance(node.point, nodes_[i + 1].point);
+      node.length_current = true;
+    }
     if (!node.segment_current) {
       std::tie(node.crossings, node.crosses_static) = evaluator.crossings(segment(i));
       node.segment_current = true;
@@ -264,19 +307,31 @@ double EpnPath::intersections_per_unfeasible_segment() const {
 
 double EpnPath::length() const {
   double total = 0;
-  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) total += distance(nodes_[i].point, nodes_[i + 1].point);
+  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) total += nodes_[i].length;
   return total;
 }
 
 double EpnPath::smoothness() const {
-  std::vector<geometry::Point> corners;
-  for (const Node& node : nodes_) {
-    if (corners.empty() || corners.back() != node.point) corners.push_back(node.point);
-  }
+  // Over the corners, the path with repeated nodes merged: the last two met, a and b.
+  // The node before c is b or b repeated, so the length of its segment is |bc|.
   double sharpest = 0;
-  for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
-    const double shorter = std::min(distance(corners[i - 1], corners[i]), distance(corners[i], corners[i + 1]));
-    sharpest = std::max(sharpest, turn_angle(corners[i - 1], corners[i], corners[i + 1]) / shorter);
+  std::size_t corners = 0;
+  geometry::Point a{}, b{};
+  double ab = 0;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const geometry::Point c = nodes_[i].point;
+    if (corners > 0 && c == b) continue;
+    const double bc = corners > 0 ? nodes_[i - 1].length : 0;
+    // No turn exceeds pi < 4: a corner whose segments are too long to beat the sharpest so
+    // far is passed without its angle.
+    if (corners >= 2) {
+      const double shorter = std::min(ab, bc);
+      if (!(4 / shorter <= sharpest)) sharpest = std::max(sharpest, turn_angle(a, b, c) / shorter);
+    }
+    a = b;
+    b = c;
+    ab = bc;
+    ++corners;
   }
   return sharpest;
 }
@@ -285,11 +340,6 @@ double EpnPath::clearance() const {
   double worst = 0;
   for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) worst = std::max(worst, nodes_[i].clearance_penalty);
   return worst;
-}
-
-bool is_better(const EpnPath& a, const EpnPath& b) {
-  if (a.feasible() != b.feasible()) return a.feasible();
-  return a.cost() < b.cost();
 }
 
 }  // namespace replan::planners

@@ -27,6 +27,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <memory_resource>
 #include <optional>
 #include <unordered_map>
 #include <utility>
@@ -34,6 +35,7 @@
 
 #include "geometry/collision/collision_checker.h"
 #include "geometry/exact/primitives.h"
+#include "planners/epn/epn_obstacle_boxes.h"
 
 namespace replan::planners {
 
@@ -63,8 +65,8 @@ class EpnSegmentMemo {
     std::optional<double> clearance_penalty;  // once measured
   };
 
-  Entry* find(const geometry::Segment& segment);
-  Entry& insert(const geometry::Segment& segment, const Entry& entry);
+  // The segment's entry, and whether it is new (as default-constructed, to be filled in).
+  std::pair<Entry&, bool> find_or_add(const geometry::Segment& segment);
   // The world changed.
   void clear() { entries_.clear(); }
 
@@ -72,20 +74,28 @@ class EpnSegmentMemo {
   struct Hash {
     std::size_t operator()(const geometry::Segment& segment) const;
   };
-  std::unordered_map<geometry::Segment, Entry, Hash> entries_;
+  // Every tick fills the memo afresh: the pool keeps the entries' memory from one tick to
+  // the next instead of returning it to the heap.
+  std::pmr::unsynchronized_pool_resource pool_;
+  std::pmr::unordered_map<geometry::Segment, Entry, Hash> entries_{&pool_};
 };
 
 // The questions an evaluation or an operator asks of the known world, all counted; with a
 // memo, a question already answered in this world is not asked again.
 class EpnEvaluator {
  public:
-  EpnEvaluator(const geometry::CollisionChecker& known, const EpnWeights& weights, EpnSegmentMemo* memo = nullptr)
-      : known_(known), weights_(weights), memo_(memo) {}
+  // With `boxes` filed for this world, a contact's box is looked up rather than searched.
+  EpnEvaluator(const geometry::CollisionChecker& known, const EpnWeights& weights, EpnSegmentMemo* memo = nullptr,
+               const EpnObstacleBoxes* boxes = nullptr)
+      : known_(known), weights_(weights), memo_(memo), boxes_(boxes) {}
 
   // The obstacle regions along the segment from its source, at most `limit` of them; one
   // check per rectangle met, plus one if the segment's rest is free. Empty iff free.
   std::vector<ObstacleRegion> obstacle_regions(const geometry::Segment& segment,
                                                std::size_t limit = std::numeric_limits<std::size_t>::max()) const;
+  // The same, into `regions` (cleared first).
+  void obstacle_regions(const geometry::Segment& segment, std::size_t limit,
+                        std::vector<ObstacleRegion>& regions) const;
   // The segment's count of obstacle regions, and whether one is static.
   std::pair<std::size_t, bool> crossings(const geometry::Segment& segment) const;
   // Xiao's c_i of a free segment; no check when clearance has no weight.
@@ -102,6 +112,9 @@ class EpnEvaluator {
   const geometry::CollisionChecker& known_;
   EpnWeights weights_;
   EpnSegmentMemo* memo_;
+  const EpnObstacleBoxes* boxes_;
+  // crossings() reuses its capacity rather than allocating for every segment it walks.
+  mutable std::vector<ObstacleRegion> regions_;
 };
 
 class EpnPath {
@@ -113,9 +126,11 @@ class EpnPath {
     std::size_t crossings = 0;     // obstacle regions the segment to the next node crosses
     bool crosses_static = false;   // one of them is static
     double clearance_penalty = 0;  // c_i of that segment, when it is free
+    double length = 0;             // of that segment: eq. 2.1 sums them, smooth(p) divides by them
     bool point_current = false;
     bool segment_current = false;
     bool clearance_current = false;
+    bool length_current = false;
   };
 
   // The robot's position first, the goal last; at least those two.
@@ -123,6 +138,9 @@ class EpnPath {
   // Nodes [0, head_last] of `head` followed by nodes [tail_first, end) of `tail`: the
   // recombination of crossover. The states of the segments kept are kept.
   static EpnPath joined(const EpnPath& head, std::size_t head_last, const EpnPath& tail, std::size_t tail_first);
+  // A copy with room for `extra` more nodes, for an operator about to insert them: a plain
+  // copy has none, and the first insertion would move every node again.
+  EpnPath copy_with_room(std::size_t extra) const;
 
   std::size_t size() const { return nodes_.size(); }
   const Node& node(std::size_t i) const { return nodes_[i]; }
@@ -139,9 +157,14 @@ class EpnPath {
   // measures its clearance.
   void mark_segment_free(std::size_t i);
   enum class Change { appeared, moved };
-  // Forgets the states that an obstacle appearing or moving inside `region` (a footprint
-  // grown by the robot's half-size and τ) may have changed; no check. True if it forgot any.
-  bool forget_near(const geometry::Box& region, Change change);
+  // A footprint grown by the robot's half-size and τ, and what happened inside it.
+  struct ChangedRegion {
+    geometry::Box box;
+    Change change;
+  };
+  // Forgets the states that obstacles appearing or moving inside the regions may have
+  // changed; no check. True if it forgot any.
+  bool forget_near(const std::vector<ChangedRegion>& regions);
   void forget_all();
 
   // Brings every state up to date with the evaluator's world, then both evaluations.
@@ -175,7 +198,11 @@ geometry::Box joined_box(const geometry::Box& a, const geometry::Box& b);
 double turn_angle(geometry::Point a, geometry::Point b, geometry::Point c);
 
 // Xiao's ranking: any feasible path is better than any unfeasible one; within each kind,
-// the smaller evaluation is better. Both must be evaluated.
-bool is_better(const EpnPath& a, const EpnPath& b);
+// the smaller evaluation is better. Both must be evaluated. Inline: selection and
+// replacement ask it many times a generation.
+inline bool is_better(const EpnPath& a, const EpnPath& b) {
+  if (a.feasible() != b.feasible()) return a.feasible();
+  return a.cost() < b.cost();
+}
 
 }  // namespace replan::planners

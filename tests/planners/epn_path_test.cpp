@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "geometry/base/random.h"
+
 using namespace replan::geometry;
 using namespace replan::planners;
 
@@ -96,12 +98,12 @@ TEST_CASE("re-evaluation asks only about what an edit or a change of the world t
   CHECK(known.collision_checks() == 2);
 
   known.reset_collision_checks();
-  CHECK_FALSE(path.forget_near(Box{{130, 0}, {150, 20}}, EpnPath::Change::moved));
+  CHECK_FALSE(path.forget_near({{Box{{130, 0}, {150, 20}}, EpnPath::Change::moved}}));
   path.evaluate(EpnEvaluator(known, weights));
   CHECK(known.collision_checks() == 0);
 
   known.set_moving(10, Box{{130, 93}, {140, 99}});  // now on the second segment
-  CHECK(path.forget_near(Box{{125, 88}, {145, 100}}, EpnPath::Change::moved));
+  CHECK(path.forget_near({{Box{{125, 88}, {145, 100}}, EpnPath::Change::moved}}));
   path.evaluate(EpnEvaluator(known, weights));
   CHECK_FALSE(path.feasible());
   CHECK(path.node(1).crossings == 1);
@@ -114,10 +116,40 @@ TEST_CASE("a segment through a static wall is not counted again when a moving ob
   EpnPath path({{20, 50}, {80, 50}});
   path.evaluate(EpnEvaluator(known, weights));
   known.reset_collision_checks();
-  CHECK_FALSE(path.forget_near(Box{{40, 40}, {70, 60}}, EpnPath::Change::moved));
-  CHECK(path.forget_near(Box{{40, 40}, {70, 60}}, EpnPath::Change::appeared));
+  CHECK_FALSE(path.forget_near({{Box{{40, 40}, {70, 60}}, EpnPath::Change::moved}}));
+  CHECK(path.forget_near({{Box{{40, 40}, {70, 60}}, EpnPath::Change::appeared}}));
   path.evaluate(EpnEvaluator(known, weights));
   CHECK(known.collision_checks() == 2);
+}
+
+// Each region of one call forgets what it would alone: here only the free segment that a
+// moving obstacle's region reaches is walked again.
+TEST_CASE("changes given together each forget the segments they reach", "[epn]") {
+  CollisionChecker known = three_walls();
+  const EpnWeights weights = length_only();
+  // Through wall A, then up, then above every wall.
+  EpnPath path({{20, 50}, {80, 50}, {80, 95}, {280, 95}});
+  path.evaluate(EpnEvaluator(known, weights));
+  REQUIRE(path.node(0).crosses_static);
+  known.reset_collision_checks();
+  const std::vector<EpnPath::ChangedRegion> regions{{Box{{40, 40}, {70, 60}}, EpnPath::Change::moved},
+                                                    {Box{{75, 70}, {85, 80}}, EpnPath::Change::moved},
+                                                    {Box{{250, 0}, {260, 20}}, EpnPath::Change::appeared}};
+  CHECK(path.forget_near(regions));
+  CHECK_FALSE(path.evaluated());
+  path.evaluate(EpnEvaluator(known, weights));
+  CHECK(known.collision_checks() == 1);  // the walk along the free segment up
+
+  // An obstacle appearing where one moved: the segment through A is walked again (A, the rest).
+  known.reset_collision_checks();
+  CHECK(path.forget_near(
+      {{Box{{40, 40}, {70, 60}}, EpnPath::Change::moved}, {Box{{30, 45}, {35, 55}}, EpnPath::Change::appeared}}));
+  path.evaluate(EpnEvaluator(known, weights));
+  CHECK(known.collision_checks() == 2);
+
+  // Nothing near: nothing forgotten.
+  CHECK_FALSE(path.forget_near({{Box{{150, 20}, {160, 30}}, EpnPath::Change::moved}}));
+  CHECK(path.evaluated());
 }
 
 TEST_CASE("with a memo, a segment several paths share is asked about once", "[epn]") {
@@ -143,4 +175,52 @@ TEST_CASE("any feasible path is better than any unfeasible one", "[epn]") {
   CHECK(is_better(long_feasible, short_unfeasible));
   CHECK_FALSE(is_better(short_unfeasible, long_feasible));
   CHECK(is_better(shorter_feasible, long_feasible));
+}
+
+TEST_CASE("a copy with room keeps the nodes, their states and the evaluation", "[epn]") {
+  CollisionChecker known = three_walls();
+  EpnPath path({{20, 50}, {80, 50}, {80, 95}, {280, 95}});
+  path.evaluate(EpnEvaluator(known, length_only()));
+  EpnPath copy = path.copy_with_room(3);
+  CHECK(copy.points() == path.points());
+  CHECK(copy.evaluated());
+  CHECK(copy.feasible() == path.feasible());
+  CHECK(copy.cost() == path.cost());
+  CHECK(copy.node(0).crossings == 1);  // wall A
+  // Its states are the original's: inserting a node re-evaluates only its two segments.
+  copy.insert_node(3, {180, 95});
+  known.reset_collision_checks();
+  copy.evaluate(EpnEvaluator(known, length_only()));
+  CHECK(known.collision_checks() == 2);
+  CHECK(copy.cost() == path.cost());
+}
+
+// From scratch: every corner of the path with repeated nodes merged, its turn over its
+// shorter segment. Random nodes on a coarse lattice give repeats, straight runs and turns
+// back.
+TEST_CASE("smooth(p) is the sharpest turn over its shorter segment at every corner", "[epn]") {
+  const CollisionChecker known(Box{{0, 0}, {100, 100}}, 0);
+  replan::Random random(11);
+  for (int trial = 0; trial < 500; ++trial) {
+    std::vector<Point> points;
+    const int nodes = 2 + static_cast<int>(random.below(10));
+    for (int i = 0; i < nodes; ++i) {
+      const double spacing = random.chance(0.5) ? 10 : 0.5;
+      points.push_back(
+          {5 + spacing * static_cast<double>(random.below(8)), 5 + spacing * static_cast<double>(random.below(8))});
+    }
+    EpnPath path(points);
+    path.evaluate(EpnEvaluator(known, length_only()));
+    std::vector<Point> corners;
+    for (const Point p : points) {
+      if (corners.empty() || corners.back() != p) corners.push_back(p);
+    }
+    double sharpest = 0;
+    for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
+      const double shorter = std::min(distance(corners[i - 1], corners[i]), distance(corners[i], corners[i + 1]));
+      sharpest = std::max(sharpest, turn_angle(corners[i - 1], corners[i], corners[i + 1]) / shorter);
+    }
+    INFO("trial " << trial);
+    CHECK(path.smoothness() == sharpest);
+  }
 }
