@@ -3,10 +3,31 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "geometry/exact/box_ops.h"
+
 namespace replan::planners {
 
-RrtTree::RrtTree(geometry::Point root, geometry::NearestNeighborsKind kind, geometry::LookupCounter& lookups)
-    : index_(geometry::make_nearest_neighbors(kind, lookups)) {
+RrtTree::RrtTree(geometry::Point root, geometry::NearestNeighborsKind kind, geometry::LookupCounter& lookups,
+                 SubtreeExtents extents)
+    : keeps_extents_(extents == SubtreeExtents::kept), index_(geometry::make_nearest_neighbors(kind, lookups)) {
+  add(root, no_parent);
+}
+
+void RrtTree::restart(geometry::Point root, geometry::NearestNeighborsKind kind, SubtreeExtents extents) {
+  points_.clear();
+  parents_.clear();
+  links_.clear();
+  alive_.clear();
+  keys_.clear();
+  next_key_ = 0;
+  live_count_ = 0;
+  keeps_extents_ = extents == SubtreeExtents::kept;
+  extents_.clear();
+  extended_bound_ = 0;
+  root_ = 0;
+  // A new index: an emptied one may keep a layout that a new one would not have.
+  index_ = geometry::make_nearest_neighbors(kind, index_->counter());
+  indexed_bound_ = 0;
   add(root, no_parent);
 }
 
@@ -18,9 +39,57 @@ std::size_t RrtTree::add(geometry::Point point, std::size_t parent) {
   parents_.push_back(no_parent);
   links_.emplace_back();
   alive_.push_back(true);
+  keys_.push_back(next_key_++);
   ++live_count_;
   attach_to_parent(node, parent);
+  if (keeps_extents_) {
+    extents_.push_back(parent == no_parent ? geometry::Box{point, point}
+                                           : geometry::bounding_box(geometry::Segment{points_[parent], point}));
+  }
   return node;
+}
+
+namespace {
+
+geometry::Box joined(const geometry::Box& box, geometry::Point point) {
+  return {{std::min(box.min.x, point.x), std::min(box.min.y, point.y)},
+          {std::max(box.max.x, point.x), std::max(box.max.y, point.y)}};
+}
+
+geometry::Box joined(const geometry::Box& a, const geometry::Box& b) { return joined(joined(a, b.min), b.max); }
+
+bool holds(const geometry::Box& outer, const geometry::Box& inner) {
+  return geometry::contains(outer, inner.min) && geometry::contains(outer, inner.max);
+}
+
+}  // namespace
+
+// Newest first: a new node's parent is older (re-rooting extends first), so each new node
+// has its new children's boxes by the time it passes its own to its parent. Into an older
+// parent, the climb stops at the first box that holds it, as each holds its children's.
+void RrtTree::extend_by_new_nodes() const {
+  if (!keeps_extents_) return;
+  for (std::size_t node = points_.size(); node-- > extended_bound_;) {
+    if (!alive_[node]) continue;
+    const geometry::Box& box = extents_[node];
+    std::size_t above = parents_[node];
+    if (above == no_parent) continue;
+    if (above >= extended_bound_) {
+      extents_[above] = joined(extents_[above], box);
+      continue;
+    }
+    for (; above != no_parent && !holds(extents_[above], box); above = parents_[above]) {
+      extents_[above] = joined(extents_[above], box);
+    }
+  }
+  extended_bound_ = points_.size();
+}
+
+void RrtTree::recompute_extent(std::size_t node) {
+  geometry::Box extent{points_[node], points_[node]};
+  if (parents_[node] != no_parent) extent = joined(extent, points_[parents_[node]]);
+  for (const std::size_t child : children(node)) extent = joined(extent, extents_[child]);
+  extents_[node] = extent;
 }
 
 void RrtTree::reserve(std::size_t count) {
@@ -31,6 +100,8 @@ void RrtTree::reserve(std::size_t count) {
   parents_.reserve(total);
   links_.reserve(total);
   alive_.reserve(total);
+  keys_.reserve(total);
+  if (keeps_extents_) extents_.reserve(total);
 }
 
 std::vector<std::size_t> RrtTree::remove_subtree(std::size_t node) {
@@ -40,7 +111,7 @@ std::vector<std::size_t> RrtTree::remove_subtree(std::size_t node) {
   for (const std::size_t gone : removed) {
     alive_[gone] = false;
     links_[gone] = Links{};
-    if (gone < indexed_bound_) index_->remove(gone);
+    if (gone < indexed_bound_) index_->remove(keys_[gone]);
   }
   live_count_ -= removed.size();
   return removed;
@@ -48,6 +119,7 @@ std::vector<std::size_t> RrtTree::remove_subtree(std::size_t node) {
 
 void RrtTree::reroot(std::size_t node) {
   if (!contains(node)) throw std::invalid_argument("RrtTree::reroot: the node is not in the tree");
+  extend_by_new_nodes();
   std::size_t previous = no_parent;
   std::size_t current = node;
   while (current != no_parent) {
@@ -58,6 +130,51 @@ void RrtTree::reroot(std::size_t node) {
     current = next;
   }
   root_ = node;
+  // Only the subtrees along the reversed path changed: from the old root, now deepest,
+  // up to the new one.
+  if (keeps_extents_) {
+    for (current = previous; current != no_parent; current = parents_[current]) recompute_extent(current);
+  }
+}
+
+std::vector<std::size_t> RrtTree::compact() {
+  extend_by_new_nodes();
+  std::vector<std::size_t> renumbered(points_.size(), no_parent);
+  std::size_t live = 0;
+  for (std::size_t node = 0; node < points_.size(); ++node) {
+    if (alive_[node]) renumbered[node] = live++;
+  }
+  const auto renumber = [&renumbered](std::size_t node) { return node == no_parent ? no_parent : renumbered[node]; };
+  std::size_t new_indexed_bound = 0;
+  for (std::size_t node = 0; node < points_.size(); ++node) {
+    if (!alive_[node]) continue;
+    // New ids never exceed old ones, so moving down in id order overwrites only nodes
+    // already moved or removed.
+    const std::size_t to = renumbered[node];
+    points_[to] = points_[node];
+    parents_[to] = renumber(parents_[node]);
+    const Links& links = links_[node];
+    links_[to] = {renumber(links.first_child), renumber(links.last_child), renumber(links.next_sibling),
+                  renumber(links.previous_sibling)};
+    keys_[to] = keys_[node];
+    if (keeps_extents_) extents_[to] = extents_[node];
+    if (node < indexed_bound_) new_indexed_bound = to + 1;
+  }
+  points_.resize(live);
+  parents_.resize(live);
+  links_.resize(live);
+  keys_.resize(live);
+  if (keeps_extents_) extents_.resize(live);
+  alive_.assign(live, true);
+  root_ = renumbered[root_];
+  indexed_bound_ = new_indexed_bound;
+  extended_bound_ = live;
+  return renumbered;
+}
+
+// The keys ascend with the node ids, removed nodes' included.
+std::size_t RrtTree::node_of_key(std::size_t key) const {
+  return static_cast<std::size_t>(std::lower_bound(keys_.begin(), keys_.end(), key) - keys_.begin());
 }
 
 // As the last child, as a list of children appends.
@@ -93,7 +210,7 @@ void RrtTree::index_new_nodes() const {
   if (indexed_bound_ == points_.size()) return;
   to_index_.clear();
   for (std::size_t node = indexed_bound_; node < points_.size(); ++node) {
-    if (alive_[node]) to_index_.push_back({node, points_[node]});
+    if (alive_[node]) to_index_.push_back({keys_[node], points_[node]});
   }
   index_->insert_many(to_index_);
   indexed_bound_ = points_.size();
@@ -103,6 +220,7 @@ std::vector<std::size_t> RrtTree::within(geometry::Point query, double radius) c
   index_new_nodes();
   std::vector<std::size_t> found;
   index_->within_radius(query, radius, found);
+  for (std::size_t& node : found) node = node_of_key(node);
   return found;
 }
 

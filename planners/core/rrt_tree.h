@@ -1,7 +1,21 @@
 // A rapidly-exploring tree: nodes with parent and child links, and a nearest-neighbour
 // index over the nodes that counts the look-ups. Nodes can be removed with their
 // subtrees (DRRT, MP-RRT) and the tree re-rooted; node ids are never reused, so an id
-// names one point for the tree's lifetime.
+// names one point until the owner compacts the tree.
+//
+// Compaction renumbers the live nodes densely, keeping their order, so that a tree that
+// keeps losing and regaining nodes (MP-RRT's start tree, cut and merged every tick) has
+// storage for its live nodes rather than for every id it ever gave. The index keeps the
+// ids the nodes were added under, so it sees exactly what it would without compaction,
+// and ties still go to the node added first.
+//
+// A tree may also keep, for each node, a box holding every edge of the node's subtree,
+// the node's own edge from its parent included: a walk that looks for edges meeting some
+// region then skips each subtree whose box meets none. The boxes are kept as supersets,
+// each holding its children's: they grow as nodes are added, are recomputed along the
+// path a re-rooting reverses, and do not shrink when nodes are removed. Like the index,
+// they learn of new nodes at the next question, all at once, so that a copied subtree
+// grows its ancestors' boxes once rather than once per node.
 //
 // The index learns of new nodes at the next query, all at once: copying a subtree in
 // (MP-RRT grafts whole trees every tick) then costs one bulk insertion rather than one
@@ -19,6 +33,8 @@
 #include "geometry/nearest/nearest_neighbors.h"
 
 namespace replan::planners {
+
+enum class SubtreeExtents { not_kept, kept };
 
 class RrtTree {
   struct Links;
@@ -62,8 +78,12 @@ class RrtTree {
     std::size_t first_;
   };
 
-  RrtTree(geometry::Point root, geometry::NearestNeighborsKind kind, geometry::LookupCounter& lookups);
+  RrtTree(geometry::Point root, geometry::NearestNeighborsKind kind, geometry::LookupCounter& lookups,
+          SubtreeExtents extents = SubtreeExtents::not_kept);
 
+  // Empties the tree down to a new root, as if newly built, keeping only the capacity of
+  // its storage: a tree recycled so spares the allocations and page faults of a new one.
+  void restart(geometry::Point root, geometry::NearestNeighborsKind kind, SubtreeExtents extents);
   std::size_t add(geometry::Point point, std::size_t parent);
   // Makes room for `count` more nodes, so that adding them does not reallocate.
   void reserve(std::size_t count);
@@ -72,11 +92,21 @@ class RrtTree {
   std::vector<std::size_t> remove_subtree(std::size_t node);
   // Makes `node` the root by reversing the parent links on its way to the old root.
   void reroot(std::size_t node);
+  // Renumbers the live nodes 0 .. size() - 1 in the order of their ids; returns each old
+  // id's new id, no_parent for the removed ones.
+  std::vector<std::size_t> compact();
 
   std::size_t root() const { return root_; }
   // Ids run from 0 to id_bound() - 1; some may have been removed.
   std::size_t id_bound() const { return points_.size(); }
   std::size_t size() const { return live_count_; }
+  std::size_t removed_count() const { return points_.size() - live_count_; }
+  SubtreeExtents subtree_extents() const { return keeps_extents_ ? SubtreeExtents::kept : SubtreeExtents::not_kept; }
+  // Holds every edge of `node`'s subtree and the edge from its parent; only if kept.
+  const geometry::Box& subtree_extent(std::size_t node) const {
+    extend_by_new_nodes();
+    return extents_[node];
+  }
   bool contains(std::size_t node) const { return node < alive_.size() && alive_[node]; }
   geometry::Point point(std::size_t node) const { return points_[node]; }
   std::size_t parent(std::size_t node) const { return parents_[node]; }
@@ -84,7 +114,7 @@ class RrtTree {
   // The node closest to `query` (ties to the smallest id). Counts one look-up.
   std::size_t nearest(geometry::Point query) const {
     index_new_nodes();
-    return *index_->nearest(query);
+    return node_of_key(*index_->nearest(query));
   }
   // Nodes within `radius` of `query`, ascending. Counts one look-up.
   std::vector<std::size_t> within(geometry::Point query, double radius) const;
@@ -108,12 +138,25 @@ class RrtTree {
   void detach_from_parent(std::size_t node);
   // Inserts the live nodes added since the last query into the index.
   void index_new_nodes() const;
+  std::size_t node_of_key(std::size_t key) const;
+  // Grows the boxes by the nodes added since the last question.
+  void extend_by_new_nodes() const;
+  // From the points of `node` and its parent and its children's boxes.
+  void recompute_extent(std::size_t node);
 
   std::vector<geometry::Point> points_;
   std::vector<std::size_t> parents_;
   std::vector<Links> links_;
   std::vector<bool> alive_;
+  // The node's id in the index: the id it was added under, ascending with the node ids.
+  std::vector<std::size_t> keys_;
+  std::size_t next_key_ = 0;
   std::size_t live_count_ = 0;
+  bool keeps_extents_;
+  // Empty unless kept. At and above extended_bound_, a node's box holds only its own edge
+  // and its ancestors' do not hold it yet. Mutable as the boxes are a cache, like the index.
+  mutable std::vector<geometry::Box> extents_;
+  mutable std::size_t extended_bound_ = 0;
   std::size_t root_ = 0;
   std::unique_ptr<geometry::NearestNeighbors> index_;
   // Nodes below this id are in the index if live; the others wait for the next query.

@@ -72,6 +72,37 @@ TEST_CASE("children keep their order through removals and re-rooting", "[tree]")
   CHECK(tree.subtree(4) == std::vector<std::size_t>{4, 1, 3, 0, 6});
 }
 
+TEST_CASE("compaction renumbers the live nodes in order and keeps their links", "[tree]") {
+  LookupCounter lookups;
+  RrtTree tree = small_tree(lookups);
+  tree.add({1, 1}, 5);  // node 6, at node 2's point: a tie that node 2 wins
+  tree.remove_subtree(1);
+  CHECK(tree.removed_count() == 3);
+  // Live 0, 2, 5, 6 become 0, 1, 2, 3.
+  const std::size_t gone = RrtTree::no_parent;
+  CHECK(tree.compact() == std::vector<std::size_t>{0, gone, 1, gone, gone, 2, 3});
+  CHECK(tree.id_bound() == 4);
+  CHECK(tree.removed_count() == 0);
+  CHECK(tree.root() == 0);
+  CHECK(tree.point(1) == Point{1, 1});
+  CHECK(tree.point(2) == Point{2, 2});
+  CHECK(tree.parent(1) == 0);
+  CHECK(tree.parent(2) == 1);
+  CHECK(tree.parent(3) == 2);
+  CHECK(tree.subtree(0) == std::vector<std::size_t>{0, 1, 2, 3});
+  CHECK(tree.nearest({1, 1.1}) == 1);
+  CHECK(tree.nearest({-2, 2}) == 0);
+  CHECK(tree.within({1.5, 1.5}, 1) == std::vector<std::size_t>{1, 2, 3});
+  CHECK(tree.add({3, 0}, 1) == 4);
+  CHECK(tree.nearest({3, -1}) == 4);
+  tree.remove_subtree(2);
+  CHECK(tree.nearest({2, 2}) == 1);
+  tree.reroot(4);
+  CHECK(tree.compact() == std::vector<std::size_t>{0, 1, gone, gone, 2});
+  CHECK(tree.root() == 2);
+  CHECK(tree.branch(0) == std::vector<Point>{{0, 0}, {1, 1}, {3, 0}});
+}
+
 // The index learns of nodes at the next query, in bulk; its answers must be those of a
 // scan over the live nodes (ties to the smallest id) whatever was added, removed or
 // re-rooted in between. Points on a small grid make ties common.
@@ -103,6 +134,18 @@ TEST_CASE("a tree's queries match a scan of its live nodes through bulk growth a
         if (cut != tree.root()) tree.remove_subtree(cut);
       }
       if (round % 7 == 6) tree.reroot(live_nodes()[random() % tree.size()]);
+      // Renumbering keeps the nodes' order, so the scan's ties still go to the same nodes.
+      if (round % 3 == 1) {
+        const std::vector<std::size_t> before = live_nodes();
+        std::vector<Point> points;
+        for (const std::size_t node : before) points.push_back(tree.point(node));
+        const std::vector<std::size_t> renumbered = tree.compact();
+        for (std::size_t i = 0; i < before.size(); ++i) {
+          REQUIRE(renumbered[before[i]] == i);
+          REQUIRE(tree.point(i) == points[i]);
+        }
+        REQUIRE(tree.id_bound() == before.size());
+      }
       live = live_nodes();
       for (int query = 0; query < 20; ++query) {
         const Point at = some_point();
@@ -123,4 +166,82 @@ TEST_CASE("a tree's queries match a scan of its live nodes through bulk growth a
       }
     }
   }
+}
+
+// Each node's box must hold every edge below it and its own, checked from scratch after
+// each kind of change: single and bulk growth (the boxes learn of new nodes in bulk),
+// cuts, re-rooting and compaction.
+TEST_CASE("subtree extents hold every edge of their subtrees through growth, cuts and re-rooting", "[tree]") {
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> coordinate(-100, 100);
+  LookupCounter lookups;
+  RrtTree tree({0, 0}, NearestNeighborsKind::brute_force, lookups, replan::planners::SubtreeExtents::kept);
+  const auto live_nodes = [&tree] {
+    std::vector<std::size_t> live;
+    for (std::size_t node = 0; node < tree.id_bound(); ++node) {
+      if (tree.contains(node)) live.push_back(node);
+    }
+    return live;
+  };
+  const auto holds = [](const Box& box, Point p) {
+    return box.min.x <= p.x && p.x <= box.max.x && box.min.y <= p.y && p.y <= box.max.y;
+  };
+  std::size_t checked_edges = 0;
+  for (int round = 0; round < 80; ++round) {
+    std::vector<std::size_t> live = live_nodes();
+    // A burst grows from one node, as a graft does; single nodes land anywhere.
+    const std::size_t burst_at = live[random() % live.size()];
+    const int burst = round % 3 == 0 ? 40 : 1;
+    for (int i = 0; i < burst; ++i) {
+      const std::size_t parent = i == 0 ? burst_at : live[live.size() - 1 - random() % std::min<std::size_t>(i, 5)];
+      live.push_back(tree.add({coordinate(random), coordinate(random)}, round % 3 == 0 ? parent : burst_at));
+    }
+    if (round % 5 == 4) {
+      const std::size_t cut = live[random() % live.size()];
+      if (cut != tree.root()) tree.remove_subtree(cut);
+    }
+    // At times at the newest node: the path it reverses then runs through nodes whose
+    // boxes the tree has not learnt of yet.
+    if (round % 4 == 2) tree.reroot(live_nodes()[random() % tree.size()]);
+    if (round % 4 == 0 && tree.contains(live.back())) tree.reroot(live.back());
+    if (round % 9 == 8) tree.compact();
+    for (const std::size_t node : live_nodes()) {
+      const Box& box = tree.subtree_extent(node);
+      if (node != tree.root()) REQUIRE(holds(box, tree.point(tree.parent(node))));
+      for (const std::size_t below : tree.subtree(node)) {
+        REQUIRE(holds(box, tree.point(below)));
+        ++checked_edges;
+      }
+    }
+  }
+  CHECK(checked_edges > 10000);
+}
+
+// A restarted tree must behave as a new one, down to the work its index does, whatever
+// it held before: the same answers and the same points visited for the same requests.
+TEST_CASE("a restarted tree answers and works as a new one", "[tree]") {
+  LookupCounter used_lookups;
+  RrtTree used({5, 5}, NearestNeighborsKind::bucket_grid, used_lookups);
+  for (int i = 1; i < 500; ++i) used.add({i * 0.37, i * 0.11}, static_cast<std::size_t>(i - 1));
+  used.remove_subtree(250);
+  CHECK(used.nearest({3, 3}) < 250);
+  used.restart({0, 0}, NearestNeighborsKind::logarithmic, replan::planners::SubtreeExtents::kept);
+  LookupCounter new_lookups;
+  RrtTree fresh({0, 0}, NearestNeighborsKind::logarithmic, new_lookups, replan::planners::SubtreeExtents::kept);
+  const std::uint64_t visited_before = used_lookups.points_visited;
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> coordinate(-50, 50);
+  for (int i = 0; i < 400; ++i) {
+    const Point at{coordinate(random), coordinate(random)};
+    const std::size_t near = fresh.nearest(at);
+    REQUIRE(used.nearest(at) == near);
+    REQUIRE(used.add(at, near) == fresh.add(at, near));
+    if (i % 50 == 49) {
+      fresh.remove_subtree(fresh.id_bound() - 10);
+      used.remove_subtree(used.id_bound() - 10);
+    }
+  }
+  CHECK(used.size() == fresh.size());
+  CHECK(used.subtree_extent(used.root()) == fresh.subtree_extent(fresh.root()));
+  CHECK(used_lookups.points_visited - visited_before == new_lookups.points_visited);
 }
