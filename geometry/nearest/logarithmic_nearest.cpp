@@ -151,15 +151,38 @@ void StaticKdTree::within_in(std::size_t node, std::size_t begin, std::size_t en
 std::size_t LogarithmicNearest::new_handle(std::size_t id) {
   const bool reuse_handle = !free_handles_.empty();
   const std::size_t handle = reuse_handle ? free_handles_.back() : location_by_handle_.size();
-  if (!handle_by_id_.try_emplace(id, handle).second) {
+  if (id < dense_id_limit) {
+    if (id >= handle_by_small_id_.size()) handle_by_small_id_.resize(id + 1, no_handle);
+    if (handle_by_small_id_[id] != no_handle) {
+      throw std::invalid_argument("LogarithmicNearest::insert: id already present");
+    }
+    handle_by_small_id_[id] = handle;
+  } else if (!handle_by_large_id_.try_emplace(id, handle).second) {
     throw std::invalid_argument("LogarithmicNearest::insert: id already present");
   }
+  ++size_;
   if (reuse_handle) {
     free_handles_.pop_back();
   } else {
     location_by_handle_.emplace_back();
   }
   return handle;
+}
+
+std::size_t* LogarithmicNearest::handle_of(std::size_t id) {
+  if (id < dense_id_limit) return id < handle_by_small_id_.size() ? &handle_by_small_id_[id] : nullptr;
+  const auto found = handle_by_large_id_.find(id);
+  return found == handle_by_large_id_.end() ? nullptr : &found->second;
+}
+
+// `id` must be present.
+void LogarithmicNearest::forget_id(std::size_t id) {
+  if (id < dense_id_limit) {
+    handle_by_small_id_[id] = no_handle;
+  } else {
+    handle_by_large_id_.erase(id);
+  }
+  --size_;
 }
 
 void LogarithmicNearest::insert(std::size_t id, Point point) {
@@ -179,7 +202,7 @@ void LogarithmicNearest::insert_many(std::span<const IdentifiedPoint> items) {
       merge_scratch_.push_back({item->point, item->id, new_handle(item->id)});
     } catch (const std::invalid_argument&) {
       for (const StaticKdTree::Entry& entry : merge_scratch_) {
-        handle_by_id_.erase(entry.id);
+        forget_id(entry.id);
         free_handles_.push_back(entry.handle);
       }
       throw;
@@ -202,12 +225,12 @@ void LogarithmicNearest::insert_many(std::span<const IdentifiedPoint> items) {
 }
 
 void LogarithmicNearest::remove(std::size_t id) {
-  const auto found = handle_by_id_.find(id);
-  if (found == handle_by_id_.end()) {
+  const std::size_t* found = handle_of(id);
+  if (found == nullptr || *found == no_handle) {
     throw std::invalid_argument("LogarithmicNearest::remove: id not present");
   }
-  const std::size_t handle = found->second;
-  handle_by_id_.erase(found);
+  const std::size_t handle = *found;
+  forget_id(id);
   free_handles_.push_back(handle);
   const Location location = location_by_handle_[handle];
   if (location.level != in_buffer) {
@@ -231,7 +254,9 @@ void LogarithmicNearest::clear() {
   buffer_handles_.clear();
   levels_.clear();
   tombstones_ = 0;
-  handle_by_id_.clear();
+  handle_by_small_id_.clear();
+  handle_by_large_id_.clear();
+  size_ = 0;
   location_by_handle_.clear();
   free_handles_.clear();
 }

@@ -96,7 +96,7 @@ class LogarithmicNearest final : public NearestNeighbors {
   // takes to fit a level, instead of merging a buffer at a time.
   void insert_many(std::span<const IdentifiedPoint> items) override;
   void remove(std::size_t id) override;
-  std::size_t size() const override { return handle_by_id_.size(); }
+  std::size_t size() const override { return size_; }
   void clear() override;
 
  private:
@@ -111,6 +111,10 @@ class LogarithmicNearest final : public NearestNeighbors {
   void find_within_radius(Point query, double radius, std::vector<std::size_t>& out) const override;
 
   std::size_t new_handle(std::size_t id);
+  // The slot holding `id`'s handle, no_handle if `id` is absent; nullptr if `id` is large
+  // and absent.
+  std::size_t* handle_of(std::size_t id);
+  void forget_id(std::size_t id);
   void merge_buffer_into_trees();
   void rebuild_without_tombstones();
   void move_buffer_into(std::vector<StaticKdTree::Entry>& entries);
@@ -123,8 +127,14 @@ class LogarithmicNearest final : public NearestNeighbors {
   std::size_t tombstones_ = 0;        // over all levels
 
   // A handle names a point's Location for as long as the point is stored, so a merge
-  // updates a dense array rather than a hash map.
-  std::unordered_map<std::size_t, std::size_t> handle_by_id_;
+  // updates a dense array rather than a hash map. Planners number their points densely
+  // from 0, so the ids below dense_id_limit find their handles in an array (a hash map's
+  // allocation per point cost more than the tree builds); larger ids, in a hash map.
+  static constexpr std::size_t dense_id_limit = std::size_t{1} << 20;
+  static constexpr std::size_t no_handle = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> handle_by_small_id_;  // no_handle where absent
+  std::unordered_map<std::size_t, std::size_t> handle_by_large_id_;
+  std::size_t size_ = 0;
   std::vector<Location> location_by_handle_;
   std::vector<std::size_t> free_handles_;
 
