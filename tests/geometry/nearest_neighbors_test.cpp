@@ -300,6 +300,39 @@ TEST_CASE("misuse of ids throws and changes nothing", "[nearest]") {
   }
 }
 
+// Ids are the caller's: dense ones from 0, as planners give, and huge ones alike (but for
+// the bucket grid, whose table of ids is as long as the largest).
+TEST_CASE("ids far apart, up to the largest, are kept apart", "[nearest]") {
+  constexpr std::size_t huge = std::numeric_limits<std::size_t>::max();
+  const std::vector<std::size_t> ids = {0, 5, (1u << 20) - 1, 1u << 20, (1u << 20) + 1, huge / 2, huge - 1, huge};
+  LookupCounter counter;
+  for (const auto kind : all_kinds) {
+    if (kind == NearestNeighborsKind::bucket_grid) continue;
+    INFO(to_string(kind));
+    const auto index = make_nearest_neighbors(kind, counter);
+    // Enough points for trees, each far id among them at a point of its own.
+    std::vector<IdentifiedPoint> items;
+    for (std::size_t i = 0; i < 200; ++i) items.push_back({1000 + i, {static_cast<double>(i), 100}});
+    for (std::size_t i = 0; i < ids.size(); ++i) items.push_back({ids[i], {static_cast<double>(i), 0}});
+    index->insert_many(items);
+    CHECK(index->size() == items.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) CHECK(index->nearest({static_cast<double>(i), -1}) == ids[i]);
+    // A repeated far id is refused, and the refused batch leaves no id behind.
+    const std::vector<IdentifiedPoint> repeated = {{7, {0, 50}}, {huge - 2, {1, 50}}, {huge, {2, 50}}};
+    CHECK_THROWS_AS(index->insert_many(repeated), std::invalid_argument);
+    CHECK_THROWS_AS(index->remove(huge - 2), std::invalid_argument);
+    CHECK_THROWS_AS(index->remove(7), std::invalid_argument);
+    CHECK_THROWS_AS(index->remove((1u << 21) + 3), std::invalid_argument);
+    CHECK(index->size() == items.size());
+    for (const std::size_t id : ids) index->remove(id);
+    for (const std::size_t id : ids) CHECK_THROWS_AS(index->remove(id), std::invalid_argument);
+    CHECK(index->size() == 200);
+    CHECK(index->nearest({3, -1}) == 1003u);
+    index->insert(huge, {3, 0});
+    CHECK(index->nearest({3, -1}) == huge);
+  }
+}
+
 TEST_CASE("the look-up counter counts one per query and is shared", "[nearest]") {
   LookupCounter counter;
   std::vector<std::unique_ptr<NearestNeighbors>> indices;
