@@ -1,6 +1,7 @@
 #include "geometry/nearest/logarithmic_nearest.h"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 
 namespace replan::geometry {
@@ -80,13 +81,6 @@ StaticKdTree::CellGap StaticKdTree::gap_to_bounds(Point query) const {
           std::max({bounds_.min.y - query.y, 0.0, query.y - bounds_.max.y})};
 }
 
-void StaticKdTree::nearest(Point query, NearestCandidate& best, std::uint64_t& visited) const {
-  if (empty()) return;
-  const CellGap gap = gap_to_bounds(query);
-  if (gap.squared() > best.squared_distance) return;
-  nearest_in(0, 0, points_.size(), query, gap, best, visited);
-}
-
 // Lower slots hold coordinates <= the split value and upper slots >= it, so every point of
 // the far side is at least |query - split| away along the split's axis, and at least as
 // far as the current cell along the other. Rounding is monotone, so each point's computed
@@ -94,27 +88,39 @@ void StaticKdTree::nearest(Point query, NearestCandidate& best, std::uint64_t& v
 // best distance is exact, and a far point at an equal distance (a tie a smaller id may
 // win) is never pruned. The gap is recomputed from its two components rather than
 // updated by subtraction, which could round it too high.
-void StaticKdTree::nearest_in(std::size_t node, std::size_t begin, std::size_t end, Point query, CellGap gap,
-                              NearestCandidate& best, std::uint64_t& visited) const {
-  if (end - begin <= leaf_size) {
+//
+// Depth first, near side first, without recursion: each far side waits on a stack and is
+// tested against the best distance when its turn comes, after the near side is done.
+void StaticKdTree::nearest(Point query, NearestCandidate& best, std::uint64_t& visited) const {
+  if (empty()) return;
+  struct Pending {
+    std::size_t node, begin, end;
+    CellGap gap;
+  };
+  // One far side waits per split on the path, and a path has fewer than 64 splits.
+  std::array<Pending, 64> pending;
+  pending[0] = {0, 0, points_.size(), gap_to_bounds(query)};
+  std::size_t waiting = 1;
+  while (waiting != 0) {
+    auto [node, begin, end, gap] = pending[--waiting];
+    if (gap.squared() > best.squared_distance) continue;
+    while (end - begin > leaf_size) {
+      const std::size_t middle = begin + (end - begin) / 2;
+      const Split& split = splits_[node];
+      const double offset = coordinate(query, split.axis) - split.value;
+      CellGap far_gap = gap;
+      (split.axis == 0 ? far_gap.x : far_gap.y) = offset;
+      if (offset < 0) {
+        pending[waiting++] = {2 * node + 2, middle, end, far_gap};
+        node = 2 * node + 1;
+        end = middle;
+      } else {
+        pending[waiting++] = {2 * node + 1, begin, middle, far_gap};
+        node = 2 * node + 2;
+        begin = middle;
+      }
+    }
     points_.scan_nearest(begin, end, query, best, visited);
-    return;
-  }
-  const std::size_t middle = begin + (end - begin) / 2;
-  const Split& split = splits_[node];
-  const double offset = coordinate(query, split.axis) - split.value;
-  CellGap far_gap = gap;
-  (split.axis == 0 ? far_gap.x : far_gap.y) = offset;
-  if (offset < 0) {
-    nearest_in(2 * node + 1, begin, middle, query, gap, best, visited);
-    if (far_gap.squared() <= best.squared_distance) {
-      nearest_in(2 * node + 2, middle, end, query, far_gap, best, visited);
-    }
-  } else {
-    nearest_in(2 * node + 2, middle, end, query, gap, best, visited);
-    if (far_gap.squared() <= best.squared_distance) {
-      nearest_in(2 * node + 1, begin, middle, query, far_gap, best, visited);
-    }
   }
 }
 
@@ -126,7 +132,7 @@ void StaticKdTree::within(Point query, double squared_radius, std::vector<std::s
   within_in(0, 0, points_.size(), query, squared_radius, gap, out, visited);
 }
 
-// Pruned like nearest_in(), against the radius.
+// Pruned like nearest(), against the radius.
 void StaticKdTree::within_in(std::size_t node, std::size_t begin, std::size_t end, Point query, double squared_radius,
                              CellGap gap, std::vector<std::size_t>& out, std::uint64_t& visited) const {
   if (end - begin <= leaf_size) {

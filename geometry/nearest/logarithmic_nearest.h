@@ -71,8 +71,6 @@ class StaticKdTree {
   };
 
   void build_node(std::size_t node, std::span<Entry> entries);
-  void nearest_in(std::size_t node, std::size_t begin, std::size_t end, Point query, CellGap gap,
-                  NearestCandidate& best, std::uint64_t& visited) const;
   void within_in(std::size_t node, std::size_t begin, std::size_t end, Point query, double squared_radius, CellGap gap,
                  std::vector<std::size_t>& out, std::uint64_t& visited) const;
   CellGap gap_to_bounds(Point query) const;
