@@ -1,6 +1,7 @@
 #include "geometry/nearest/logarithmic_nearest.h"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 
 namespace replan::geometry {
@@ -80,13 +81,6 @@ StaticKdTree::CellGap StaticKdTree::gap_to_bounds(Point query) const {
           std::max({bounds_.min.y - query.y, 0.0, query.y - bounds_.max.y})};
 }
 
-void StaticKdTree::nearest(Point query, NearestCandidate& best, std::uint64_t& visited) const {
-  if (empty()) return;
-  const CellGap gap = gap_to_bounds(query);
-  if (gap.squared() > best.squared_distance) return;
-  nearest_in(0, 0, points_.size(), query, gap, best, visited);
-}
-
 // Lower slots hold coordinates <= the split value and upper slots >= it, so every point of
 // the far side is at least |query - split| away along the split's axis, and at least as
 // far as the current cell along the other. Rounding is monotone, so each point's computed
@@ -94,27 +88,39 @@ void StaticKdTree::nearest(Point query, NearestCandidate& best, std::uint64_t& v
 // best distance is exact, and a far point at an equal distance (a tie a smaller id may
 // win) is never pruned. The gap is recomputed from its two components rather than
 // updated by subtraction, which could round it too high.
-void StaticKdTree::nearest_in(std::size_t node, std::size_t begin, std::size_t end, Point query, CellGap gap,
-                              NearestCandidate& best, std::uint64_t& visited) const {
-  if (end - begin <= leaf_size) {
+//
+// Depth first, near side first, without recursion: each far side waits on a stack and is
+// tested against the best distance when its turn comes, after the near side is done.
+void StaticKdTree::nearest(Point query, NearestCandidate& best, std::uint64_t& visited) const {
+  if (empty()) return;
+  struct Pending {
+    std::size_t node, begin, end;
+    CellGap gap;
+  };
+  // One far side waits per split on the path, and a path has fewer than 64 splits.
+  std::array<Pending, 64> pending;
+  pending[0] = {0, 0, points_.size(), gap_to_bounds(query)};
+  std::size_t waiting = 1;
+  while (waiting != 0) {
+    auto [node, begin, end, gap] = pending[--waiting];
+    if (gap.squared() > best.squared_distance) continue;
+    while (end - begin > leaf_size) {
+      const std::size_t middle = begin + (end - begin) / 2;
+      const Split& split = splits_[node];
+      const double offset = coordinate(query, split.axis) - split.value;
+      CellGap far_gap = gap;
+      (split.axis == 0 ? far_gap.x : far_gap.y) = offset;
+      if (offset < 0) {
+        pending[waiting++] = {2 * node + 2, middle, end, far_gap};
+        node = 2 * node + 1;
+        end = middle;
+      } else {
+        pending[waiting++] = {2 * node + 1, begin, middle, far_gap};
+        node = 2 * node + 2;
+        begin = middle;
+      }
+    }
     points_.scan_nearest(begin, end, query, best, visited);
-    return;
-  }
-  const std::size_t middle = begin + (end - begin) / 2;
-  const Split& split = splits_[node];
-  const double offset = coordinate(query, split.axis) - split.value;
-  CellGap far_gap = gap;
-  (split.axis == 0 ? far_gap.x : far_gap.y) = offset;
-  if (offset < 0) {
-    nearest_in(2 * node + 1, begin, middle, query, gap, best, visited);
-    if (far_gap.squared() <= best.squared_distance) {
-      nearest_in(2 * node + 2, middle, end, query, far_gap, best, visited);
-    }
-  } else {
-    nearest_in(2 * node + 2, middle, end, query, gap, best, visited);
-    if (far_gap.squared() <= best.squared_distance) {
-      nearest_in(2 * node + 1, begin, middle, query, far_gap, best, visited);
-    }
   }
 }
 
@@ -126,7 +132,7 @@ void StaticKdTree::within(Point query, double squared_radius, std::vector<std::s
   within_in(0, 0, points_.size(), query, squared_radius, gap, out, visited);
 }
 
-// Pruned like nearest_in(), against the radius.
+// Pruned like nearest(), against the radius.
 void StaticKdTree::within_in(std::size_t node, std::size_t begin, std::size_t end, Point query, double squared_radius,
                              CellGap gap, std::vector<std::size_t>& out, std::uint64_t& visited) const {
   if (end - begin <= leaf_size) {
@@ -151,15 +157,38 @@ void StaticKdTree::within_in(std::size_t node, std::size_t begin, std::size_t en
 std::size_t LogarithmicNearest::new_handle(std::size_t id) {
   const bool reuse_handle = !free_handles_.empty();
   const std::size_t handle = reuse_handle ? free_handles_.back() : location_by_handle_.size();
-  if (!handle_by_id_.try_emplace(id, handle).second) {
+  if (id < dense_id_limit) {
+    if (id >= handle_by_small_id_.size()) handle_by_small_id_.resize(id + 1, no_handle);
+    if (handle_by_small_id_[id] != no_handle) {
+      throw std::invalid_argument("LogarithmicNearest::insert: id already present");
+    }
+    handle_by_small_id_[id] = handle;
+  } else if (!handle_by_large_id_.try_emplace(id, handle).second) {
     throw std::invalid_argument("LogarithmicNearest::insert: id already present");
   }
+  ++size_;
   if (reuse_handle) {
     free_handles_.pop_back();
   } else {
     location_by_handle_.emplace_back();
   }
   return handle;
+}
+
+std::size_t* LogarithmicNearest::handle_of(std::size_t id) {
+  if (id < dense_id_limit) return id < handle_by_small_id_.size() ? &handle_by_small_id_[id] : nullptr;
+  const auto found = handle_by_large_id_.find(id);
+  return found == handle_by_large_id_.end() ? nullptr : &found->second;
+}
+
+// `id` must be present.
+void LogarithmicNearest::forget_id(std::size_t id) {
+  if (id < dense_id_limit) {
+    handle_by_small_id_[id] = no_handle;
+  } else {
+    handle_by_large_id_.erase(id);
+  }
+  --size_;
 }
 
 void LogarithmicNearest::insert(std::size_t id, Point point) {
@@ -179,7 +208,7 @@ void LogarithmicNearest::insert_many(std::span<const IdentifiedPoint> items) {
       merge_scratch_.push_back({item->point, item->id, new_handle(item->id)});
     } catch (const std::invalid_argument&) {
       for (const StaticKdTree::Entry& entry : merge_scratch_) {
-        handle_by_id_.erase(entry.id);
+        forget_id(entry.id);
         free_handles_.push_back(entry.handle);
       }
       throw;
@@ -202,12 +231,12 @@ void LogarithmicNearest::insert_many(std::span<const IdentifiedPoint> items) {
 }
 
 void LogarithmicNearest::remove(std::size_t id) {
-  const auto found = handle_by_id_.find(id);
-  if (found == handle_by_id_.end()) {
+  const std::size_t* found = handle_of(id);
+  if (found == nullptr || *found == no_handle) {
     throw std::invalid_argument("LogarithmicNearest::remove: id not present");
   }
-  const std::size_t handle = found->second;
-  handle_by_id_.erase(found);
+  const std::size_t handle = *found;
+  forget_id(id);
   free_handles_.push_back(handle);
   const Location location = location_by_handle_[handle];
   if (location.level != in_buffer) {
@@ -231,7 +260,9 @@ void LogarithmicNearest::clear() {
   buffer_handles_.clear();
   levels_.clear();
   tombstones_ = 0;
-  handle_by_id_.clear();
+  handle_by_small_id_.clear();
+  handle_by_large_id_.clear();
+  size_ = 0;
   location_by_handle_.clear();
   free_handles_.clear();
 }
