@@ -21,6 +21,16 @@ struct CellRange {
   bool operator==(const CellRange&) const = default;
 };
 
+// One row of a segment's walk: the columns it may cross there, walked from `first_column`
+// to `last_column` when `column_step` is 1 and back when it is -1.
+struct RowWalk {
+  int row;
+  int first_column, last_column;
+  int column_step;
+  // A lower bound on the entry parameter of every point of the segment in a later row.
+  double later_rows_bound;
+};
+
 class UniformGrid {
  public:
   // `domain` is the region the grid spans; anything beyond it maps to the edge cells,
@@ -57,12 +67,38 @@ class UniformGrid {
   template <class VisitCell, class CellDone>
   bool walk(const Segment& s, VisitCell&& visit_cell, CellDone&& cell_done) const;
 
+  // The same walk a row at a time: calls `visit_row(const RowWalk&)` for each row in
+  // walk order until it returns true, for callers that scan a row's cells as one run.
+  // Returns whether it stopped.
+  template <class VisitRow>
+  bool walk_rows(const Segment& s, VisitRow&& visit_row) const;
+  // The bound walk() gives cell_done after `column` of `row`: none of the segment's points
+  // in a cell walked later enters sooner.
+  double bound_after(const Segment& s, const RowWalk& row, int column) const {
+    const int final_column = row.column_step > 0 ? row.last_column : row.first_column;
+    const double later_columns_bound = column == final_column
+                                           ? std::numeric_limits<double>::infinity()
+                                           : beyond_middle(column, domain_.min.x, s.source.x, s.target.x - s.source.x);
+    return std::min(row.later_rows_bound, later_columns_bound);
+  }
+
+  int columns() const { return columns_; }
+  int rows() const { return rows_; }
+
  private:
+  // The parameter along the segment (from `from`, moving by `delta`) of the middle of `cell`.
+  double beyond_middle(int cell, double origin, double from, double delta) const {
+    return (origin + (cell + 0.5) * cell_size_ - from) / delta;
+  }
+
   int column_of(double x) const { return cell_of(x, domain_.min.x, columns_); }
   int row_of(double y) const { return cell_of(y, domain_.min.y, rows_); }
+  // floor((v - origin) / cell size), clamped to the grid. Without a floor instruction in
+  // the baseline instruction set, the comparisons do it: floor(q) > 0 exactly when q >= 1,
+  // and truncation is floor for positive q.
   int cell_of(double v, double origin, int count) const {
-    const double cell = std::floor((v - origin) * inverse_cell_size_);
-    if (!(cell > 0)) return 0;  // also catches NaN
+    const double cell = (v - origin) * inverse_cell_size_;
+    if (!(cell >= 1)) return 0;  // also catches NaN
     return cell >= count ? count - 1 : static_cast<int>(cell);
   }
 
@@ -75,11 +111,23 @@ class UniformGrid {
 
 template <class VisitCell, class CellDone>
 bool UniformGrid::walk(const Segment& s, VisitCell&& visit_cell, CellDone&& cell_done) const {
+  return walk_rows(s, [&](const RowWalk& row) {
+    for (int column = row.column_step > 0 ? row.first_column : row.last_column;
+         column >= row.first_column && column <= row.last_column; column += row.column_step) {
+      if (visit_cell(cell_index(column, row.row))) return true;
+      if (cell_done(bound_after(s, row, column))) return true;
+    }
+    return false;
+  });
+}
+
+template <class VisitRow>
+bool UniformGrid::walk_rows(const Segment& s, VisitRow&& visit_row) const {
   constexpr double no_bound = std::numeric_limits<double>::infinity();
   const CellRange range = cells_of(bounding_box(s));
   // A segment inside one cell (common for short motions) needs no row arithmetic.
   if (range.first_row == range.last_row && range.first_column == range.last_column) {
-    return visit_cell(cell_index(range.first_column, range.first_row)) || cell_done(no_bound);
+    return visit_row(RowWalk{range.first_row, range.first_column, range.first_column, 1, no_bound});
   }
   const Box extent = bounding_box(s);
   const double dx = s.target.x - s.source.x;
@@ -87,9 +135,6 @@ bool UniformGrid::walk(const Segment& s, VisitCell&& visit_cell, CellDone&& cell
   const double x_per_y = dx / dy;  // one division per query; the rows' ranges are widened far beyond its rounding
   const int row_step = dy < 0 ? -1 : 1;
   const int column_step = dx < 0 ? -1 : 1;
-  const auto beyond_middle = [this](int cell, double origin, double from, double delta) {
-    return (origin + (cell + 0.5) * cell_size_ - from) / delta;
-  };
   for (int row = row_step > 0 ? range.first_row : range.last_row; row >= range.first_row && row <= range.last_row;
        row += row_step) {
     int row_first_column = range.first_column;
@@ -108,14 +153,7 @@ bool UniformGrid::walk(const Segment& s, VisitCell&& visit_cell, CellDone&& cell
     }
     const bool last_row_walked = row == (row_step > 0 ? range.last_row : range.first_row);
     const double later_rows_bound = last_row_walked ? no_bound : beyond_middle(row, domain_.min.y, s.source.y, dy);
-    const int final_column = column_step > 0 ? row_last_column : row_first_column;
-    for (int column = column_step > 0 ? row_first_column : row_last_column;
-         column >= row_first_column && column <= row_last_column; column += column_step) {
-      if (visit_cell(cell_index(column, row))) return true;
-      const double later_columns_bound =
-          column == final_column ? no_bound : beyond_middle(column, domain_.min.x, s.source.x, dx);
-      if (cell_done(std::min(later_rows_bound, later_columns_bound))) return true;
-    }
+    if (visit_row(RowWalk{row, row_first_column, row_last_column, column_step, later_rows_bound})) return true;
   }
   return false;
 }
