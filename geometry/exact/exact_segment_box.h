@@ -52,4 +52,58 @@ inline bool segment_meets_box(const Segment& s, const Box& b) {
   return orientation(s.source, s.target, corner_b) != side_a;
 }
 
+// segment_meets_box for one segment against many boxes: what depends on the segment alone
+// is computed once, and each box is decided without branches by the bounding boxes and
+// the same orientation filter as orientation() above (both corners' determinants against
+// Shewchuk's bound). Only a box whose boxes overlap and where the filter cannot certify
+// a corner's side goes to segment_meets_box, so every answer is the exact one.
+class SegmentBoxTest {
+ public:
+  explicit SegmentBoxTest(const Segment& s)
+      : segment_(s),
+        extent_(bounding_box(s)),
+        dx_(s.target.x - s.source.x),
+        dy_(s.target.y - s.source.y),
+        same_signs_((s.target.x >= s.source.x) == (s.target.y >= s.source.y)) {}
+
+  bool operator()(const Box& b) const {
+    const bool overlap = (extent_.min.x <= b.max.x) & (b.min.x <= extent_.max.x) & (extent_.min.y <= b.max.y) &
+                         (b.min.y <= extent_.max.y);
+    if (!overlap) return false;
+    // The corners extreme along the segment's normal, as segment_meets_box picks them.
+    const double a_y = same_signs_ ? b.max.y : b.min.y;
+    const double b_y = same_signs_ ? b.min.y : b.max.y;
+    const Side a = side_of(b.min.x, a_y);
+    const Side c = side_of(b.max.x, b_y);
+    const bool certain = (a.left | a.right) & (c.left | c.right);
+    if (overlap & !certain) [[unlikely]] {
+      return segment_meets_box(segment_, b);
+    }
+    return overlap & (a.left != c.left);
+  }
+
+ private:
+  struct Side {
+    bool left, right;  // certified strictly left or right of the segment's line; neither if unsure
+  };
+  Side side_of(double x, double y) const {
+    const double left = dx_ * (y - segment_.source.y);
+    const double right = dy_ * (x - segment_.source.x);
+    const double determinant = left - right;
+    const double magnitude = std::abs(left) + std::abs(right);
+    constexpr double unit_roundoff = 0x1p-53;
+    constexpr double error_factor = (3 + 16 * unit_roundoff) * unit_roundoff;
+    const double error_bound = error_factor * magnitude;
+    const bool representable = magnitude >= 0x1p-900;
+    const bool left_side = representable & (determinant > error_bound);
+    const bool right_side = representable & (-determinant > error_bound);
+    return {left_side, right_side};
+  }
+
+  Segment segment_;
+  Box extent_;
+  double dx_, dy_;
+  bool same_signs_;
+};
+
 }  // namespace replan::geometry::exact
