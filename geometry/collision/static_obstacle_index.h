@@ -51,44 +51,73 @@ class StaticObstacleIndex {
   bool walk_candidates(const Segment& s, Visitor&& visit, CellDone&& cell_done) const;
 
  private:
-  // walk_candidates, adding each cell and each candidate offered to `work`; counted in
-  // locals, which stay in registers, and added once.
-  template <class Visitor, class CellDone>
-  bool walk_counted(const Segment& s, CollisionWork& work, Visitor&& visit, CellDone&& cell_done) const {
-    std::uint64_t cells = 0;
-    std::uint64_t tested = 0;
-    const bool stopped = grid_.walk(
-        s,
-        [&](std::size_t cell) {
-          ++cells;
-          for (const IndexedBox& candidate : cells_[cell]) {
-            ++tested;
-            if (visit(candidate)) return true;
-          }
-          return false;
-        },
-        cell_done);
-    work.cells_walked += cells;
-    work.static_rectangles_tested += tested;
-    return stopped;
-  }
+  // The boxes filed in one row's cells: `entries` cell by cell from the least column, and
+  // within a cell in the order inserted; a cell's boxes start at `column_starts[column]`
+  // and end where the next cell's start, so any run of a row's cells is one array run.
+  struct Row {
+    std::vector<IndexedBox> entries;
+    std::vector<std::uint32_t> column_starts;  // one a column, and the end
+  };
+
+  // Offers the row's boxes to `meets(const Box&)` in the order walk() visits them, until
+  // one meets the segment; adds the cells and boxes walk() would have visited up to it.
+  template <class Meets>
+  bool row_has_hit(const RowWalk& walk, Meets&& meets, std::uint64_t& cells, std::uint64_t& tested) const;
 
   UniformGrid grid_;
   std::vector<IndexedBox> boxes_;
-  std::vector<std::vector<IndexedBox>> cells_;  // copies, so a scan reads one array
+  std::vector<Row> rows_;
 };
 
 template <class Visitor, class CellDone>
 bool StaticObstacleIndex::walk_candidates(const Segment& s, Visitor&& visit, CellDone&& cell_done) const {
-  return grid_.walk(
-      s,
-      [&](std::size_t cell) {
-        for (const IndexedBox& candidate : cells_[cell]) {
-          if (visit(candidate)) return true;
-        }
-        return false;
-      },
-      cell_done);
+  return grid_.walk_rows(s, [&](const RowWalk& walk) {
+    const Row& row = rows_[static_cast<std::size_t>(walk.row)];
+    for (int column = walk.column_step > 0 ? walk.first_column : walk.last_column;
+         column >= walk.first_column && column <= walk.last_column; column += walk.column_step) {
+      const auto c = static_cast<std::size_t>(column);
+      for (std::uint32_t i = row.column_starts[c]; i < row.column_starts[c + 1]; ++i) {
+        if (visit(row.entries[i])) return true;
+      }
+      if (cell_done(grid_.bound_after(s, walk, column))) return true;
+    }
+    return false;
+  });
+}
+
+template <class Meets>
+bool StaticObstacleIndex::row_has_hit(const RowWalk& walk, Meets&& meets, std::uint64_t& cells,
+                                      std::uint64_t& tested) const {
+  const Row& row = rows_[static_cast<std::size_t>(walk.row)];
+  const IndexedBox* entries = row.entries.data();
+  const std::uint32_t* starts = row.column_starts.data();
+  const auto first = static_cast<std::size_t>(walk.first_column);
+  const auto last = static_cast<std::size_t>(walk.last_column);
+  const std::uint32_t begin = starts[first];
+  const std::uint32_t end = starts[last + 1];
+  if (walk.column_step > 0) {
+    // Walk order is array order: one loop over the run.
+    for (std::uint32_t i = begin; i < end; ++i) {
+      if (!meets(entries[i].box)) continue;
+      std::size_t column = first;
+      while (starts[column + 1] <= i) ++column;
+      cells += column - first + 1;
+      tested += i - begin + 1;
+      return true;
+    }
+  } else {
+    for (std::size_t column = last + 1; column-- > first;) {
+      for (std::uint32_t i = starts[column]; i < starts[column + 1]; ++i) {
+        if (!meets(entries[i].box)) continue;
+        cells += last - column + 1;
+        tested += (end - starts[column + 1]) + (i - starts[column] + 1);
+        return true;
+      }
+    }
+  }
+  cells += last - first + 1;
+  tested += end - begin;
+  return false;
 }
 
 }  // namespace replan::geometry
