@@ -22,12 +22,6 @@ struct ConditionsLine {
   std::optional<double> time_std;
 };
 
-const PlannerSummary* find_planner(const Summary& summary, const std::string& scenario, const std::string& planner) {
-  const auto found = std::ranges::find_if(
-      summary.planners, [&](const PlannerSummary& row) { return row.scenario == scenario && row.planner == planner; });
-  return found == summary.planners.end() ? nullptr : &*found;
-}
-
 ConditionsLine ours(const std::string& source, const PlannerSummary& planner) {
   return {source,
           planner.success_rate(),
@@ -73,10 +67,10 @@ std::vector<ConditionsLine> planner_lines(const ConditionsSummaries& summaries,
           {"thesis", row.success_rate, std::nullopt, row.collision_checks, row.lookups, row.time_mean, row.time_std});
     }
   }
-  if (const PlannerSummary* today = find_planner(summaries.today, scenario, planner)) {
+  if (const PlannerSummary* today = find_summary(summaries.today, scenario, planner)) {
     lines.push_back(ours("today", *today));
   }
-  if (const PlannerSummary* preset = find_planner(summaries.thesis_conditions, scenario, planner)) {
+  if (const PlannerSummary* preset = find_summary(summaries.thesis_conditions, scenario, planner)) {
     lines.push_back(ours("thesis's conditions", *preset));
   }
   return lines;

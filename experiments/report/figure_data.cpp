@@ -34,13 +34,6 @@ std::optional<int> whole_number(std::string_view text) {
   return std::stoi(std::string(text));
 }
 
-const PlannerSummary* find_summary(const Summary& summary, const std::string& scenario, const std::string& planner) {
-  for (const PlannerSummary& row : summary.planners) {
-    if (row.scenario == scenario && row.planner == planner) return &row;
-  }
-  return nullptr;
-}
-
 const ThesisRow* find_thesis_row(const std::optional<ThesisResults>& results, const std::string& planner) {
   if (!results) return nullptr;
   const auto found = std::ranges::find(results->rows, planner, &ThesisRow::planner);

@@ -57,10 +57,7 @@ void write_thesis_table(const Summary& summary, const std::string& scenario, con
   out << "| Thesis planner | Ours | S.R. % | C.C. | N.N. | Time [s] |\n";
   out << "|:--|:--|--:|--:|--:|--:|\n";
   for (const ThesisRow& row : thesis.rows) {
-    const PlannerSummary* ours = nullptr;
-    for (const PlannerSummary& planner : summary.planners) {
-      if (planner.scenario == scenario && planner.planner == row.planner) ours = &planner;
-    }
+    const PlannerSummary* ours = find_summary(summary, scenario, row.planner);
     const PlannerSummary missing;
     const PlannerSummary& planner = ours ? *ours : missing;
     out << "| " << row.thesis_planner << " | " << row.planner << (ours ? "" : " (not run)") << " | "

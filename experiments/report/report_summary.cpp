@@ -81,6 +81,13 @@ std::optional<double> PlannerSummary::success_without_contact_rate() const {
   return 100.0 * static_cast<double>(successes_without_contact) / static_cast<double>(runs);
 }
 
+const PlannerSummary* find_summary(const Summary& summary, const std::string& scenario, const std::string& planner) {
+  for (const PlannerSummary& row : summary.planners) {
+    if (row.scenario == scenario && row.planner == planner) return &row;
+  }
+  return nullptr;
+}
+
 Summary summarize(const std::vector<RunResult>& results, const std::optional<std::string>& requested_reference) {
   // (scenario, planner) -> its finished runs, and how many failed (threw, crashed or timed out).
   std::map<std::pair<std::string, std::string>, std::vector<RunRecord>> runs;

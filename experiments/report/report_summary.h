@@ -46,6 +46,9 @@ struct Summary {
 // first planner by name.
 Summary summarize(const std::vector<RunResult>& results, const std::optional<std::string>& requested_reference);
 
+// The row of a (scenario, planner), or null when it did not run.
+const PlannerSummary* find_summary(const Summary& summary, const std::string& scenario, const std::string& planner);
+
 // summary.csv: one row per (scenario, planner), full precision, empty where undefined.
 void write_summary_csv(const Summary& summary, const std::filesystem::path& file);
 
