@@ -206,6 +206,12 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<Claim>& claims, const
   return results;
 }
 
+std::array<std::size_t, 4> verdict_counts(const std::vector<ClaimResult>& results) {
+  std::array<std::size_t, 4> counts{};
+  for (const ClaimResult& result : results) ++counts[static_cast<std::size_t>(result.verdict)];
+  return counts;
+}
+
 std::string verdict_name(ClaimResult::Verdict verdict) {
   switch (verdict) {
     case ClaimResult::Verdict::holds:

@@ -5,6 +5,7 @@
 // scenario and run index), the paired Wilcoxon signed-rank test.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -50,6 +51,9 @@ double claim_ratio(double x, double y);
 
 std::vector<ClaimResult> evaluate_claims(const std::vector<Claim>& claims, const std::vector<RunResult>& runs,
                                          const BootstrapSettings& bootstrap = {});
+
+// How many claims have each verdict, indexed by ClaimResult::Verdict.
+std::array<std::size_t, 4> verdict_counts(const std::vector<ClaimResult>& results);
 
 std::string verdict_name(ClaimResult::Verdict verdict);      // "HOLDS", "FAILS", "PARTLY", "NO DATA"
 std::string outcome_name(ClaimComparison::Outcome outcome);  // "holds", "fails", "no data"

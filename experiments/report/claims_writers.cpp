@@ -177,8 +177,7 @@ const ClaimsSection& today_claims_section() {
 }
 
 void write_claims_markdown(const std::vector<ClaimResult>& results, const ClaimsSection& section, std::ostream& out) {
-  std::array<std::size_t, 4> counts{};  // by ClaimResult::Verdict
-  for (const ClaimResult& result : results) ++counts[static_cast<std::size_t>(result.verdict)];
+  const std::array<std::size_t, 4> counts = verdict_counts(results);
   const BootstrapSettings bootstrap;
   out << "\n## " << section.title << "\n\n"
       << section.subject

@@ -1,5 +1,7 @@
 #include "experiments/report/conditions_claims.h"
 
+#include <array>
+#include <cstddef>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -33,12 +35,6 @@ std::string verdict_text(const ClaimResult& result) {
 }
 
 }  // namespace
-
-std::array<std::size_t, 4> verdict_counts(const std::vector<ClaimResult>& results) {
-  std::array<std::size_t, 4> counts{};
-  for (const ClaimResult& result : results) ++counts[static_cast<std::size_t>(result.verdict)];
-  return counts;
-}
 
 const std::vector<ColumnEntry>& conditions_claims_file_dictionary() {
   static const std::vector<ColumnEntry> columns{

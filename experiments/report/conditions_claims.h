@@ -3,8 +3,6 @@
 // conditions/claims.tex and a part of summary.md's section on the two presets.
 #pragma once
 
-#include <array>
-#include <cstddef>
 #include <filesystem>
 #include <ostream>
 #include <vector>
@@ -18,9 +16,6 @@ struct ConditionsVerdicts {
   std::vector<ClaimResult> today;
   std::vector<ClaimResult> thesis_conditions;  // the same claims, in the same order
 };
-
-// How many claims have each verdict, indexed by ClaimResult::Verdict.
-std::array<std::size_t, 4> verdict_counts(const std::vector<ClaimResult>& results);
 
 const std::vector<ColumnEntry>& conditions_claims_file_dictionary();
 inline constexpr const char* conditions_claims_file_description =
