@@ -2,6 +2,7 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <malloc.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -69,6 +70,9 @@ int keep_only_output(int output) {
   if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != caller) ::_exit(EX_SOFTWARE);
   output = keep_only_output(output);
   lower_soft_limit(RLIMIT_CORE, 0);
+  // Hands the caller's free heap pages back: reused, each would be copied on its first
+  // write (copy-on-write), where a page handed back comes zeroed, more cheaply.
+  ::malloc_trim(0);
   if (address_space_bytes && address_space_limit_supported()) {
     lower_soft_limit(RLIMIT_AS, static_cast<rlim_t>(*address_space_bytes));
   }

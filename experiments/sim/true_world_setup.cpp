@@ -25,9 +25,16 @@ MapSource map_source(const Scenario& scenario) {
   return {scenario.map, scenario.robot_half_size, scenario.environment};
 }
 
+// The true world's checker and the robot's before it senses anything, for one shared map.
+struct SharedCheckers {
+  geometry::CollisionChecker every_obstacle;
+  geometry::CollisionChecker known_at_start;
+};
+
 // What a SharedWorldFiles holds.
 struct SharedFiles {
   std::map<MapSource, geometry::Map> maps;
+  std::map<MapSource, SharedCheckers> checkers;
   std::map<std::filesystem::path, std::vector<MovingObstaclePosition>> positions;
 };
 
@@ -71,12 +78,27 @@ geometry::Map load_true_map(const Scenario& scenario) {
   return read_true_map(scenario);
 }
 
+geometry::CollisionChecker load_collision_checker(const Scenario& scenario, const geometry::Map& map,
+                                                  geometry::HiddenObstacles hidden) {
+  const auto shared_map = shared().maps.find(map_source(scenario));
+  const bool is_shared_map = shared_map != shared().maps.end() && shared_map->second.bounds == map.bounds &&
+                             shared_map->second.robot_half_size == map.robot_half_size &&
+                             shared_map->second.obstacles == map.obstacles;
+  if (!is_shared_map) return geometry::make_collision_checker(map, hidden);
+  const SharedCheckers& checkers = shared().checkers.at(map_source(scenario));
+  return hidden == geometry::HiddenObstacles::included ? checkers.every_obstacle : checkers.known_at_start;
+}
+
 SharedWorldFiles::SharedWorldFiles(const std::vector<const Scenario*>& scenarios) {
   shared() = {};
   for (const Scenario* scenario : scenarios) {
     try {
       if (!shared().maps.contains(map_source(*scenario))) {
-        shared().maps.emplace(map_source(*scenario), read_true_map(*scenario));
+        const geometry::Map& map = shared().maps.emplace(map_source(*scenario), read_true_map(*scenario)).first->second;
+        shared().checkers.emplace(
+            map_source(*scenario),
+            SharedCheckers{geometry::make_collision_checker(map, geometry::HiddenObstacles::included),
+                           geometry::make_collision_checker(map, geometry::HiddenObstacles::excluded)});
       }
       const std::optional<std::filesystem::path>& positions = scenario->moving.positions;
       if (positions && !shared().positions.contains(*positions)) {

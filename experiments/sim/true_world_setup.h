@@ -9,6 +9,7 @@
 #include "experiments/scenario/scenario.h"
 #include "experiments/sim/square.h"
 #include "geometry/base/random.h"
+#include "geometry/collision/map_collision_checker.h"
 #include "geometry/maps/map.h"
 
 namespace replan::experiments {
@@ -18,11 +19,17 @@ namespace replan::experiments {
 // A copy of the shared map while a SharedWorldFiles holds it.
 geometry::Map load_true_map(const Scenario& scenario);
 
-// While it lives, load_true_map and moving_starts copy these scenarios' maps and moving
-// obstacles' positions from this process's memory instead of reading and checking the
-// files again: a parent that forks its runs reads each file once and its children share
-// it (copy-on-write). A file that cannot be read is left out, so its runs meet the error
-// themselves. One at a time.
+// A checker loaded with `map`'s obstacles, as make_collision_checker builds it. While a
+// SharedWorldFiles holds the scenario's map and `map` equals it, a copy of the one built
+// from it then.
+geometry::CollisionChecker load_collision_checker(const Scenario& scenario, const geometry::Map& map,
+                                                  geometry::HiddenObstacles hidden);
+
+// While it lives, load_true_map, load_collision_checker and moving_starts copy these
+// scenarios' maps, their obstacle indices and the moving obstacles' positions from this
+// process's memory instead of reading the files and building the indices again: a parent
+// that forks its runs does it once and its children share it (copy-on-write). A file that
+// cannot be read is left out, so its runs meet the error themselves. One at a time.
 class SharedWorldFiles {
  public:
   explicit SharedWorldFiles(const std::vector<const Scenario*>& scenarios);

@@ -5,7 +5,7 @@
 #include <limits>
 #include <map>
 
-#include "geometry/collision/map_collision_checker.h"
+#include "experiments/sim/true_world_setup.h"
 #include "geometry/exact/swept_contact.h"
 
 namespace replan::experiments {
@@ -34,8 +34,8 @@ World::World(const Scenario& scenario, geometry::Map map, std::vector<Square> mo
     : map_(std::move(map)),
       robot_half_size_(map_.robot_half_size),
       sensor_range_(scenario.sensor_range),
-      true_static_(geometry::make_collision_checker(map_, geometry::HiddenObstacles::included)),
-      known_(geometry::make_collision_checker(map_, geometry::HiddenObstacles::excluded)),
+      true_static_(load_collision_checker(scenario, map_, geometry::HiddenObstacles::included)),
+      known_(load_collision_checker(scenario, map_, geometry::HiddenObstacles::excluded)),
       motion_(map_, std::move(moving_starts), min_moving_speed(scenario), max_moving_speed(scenario),
               scenario.moving.mean_run_seconds, std::move(random)),
       moving_half_size_(scenario.moving.half_size),

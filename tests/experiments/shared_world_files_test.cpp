@@ -38,3 +38,31 @@ TEST_CASE("while a SharedWorldFiles lives the map comes from memory, afterwards 
   }
   CHECK_THROWS(load_true_map(scenario));
 }
+
+TEST_CASE("the shared obstacle index serves only the map it was built from", "[sim][shared]") {
+  const ExperimentFile experiment =
+      read_experiment_file(fs::path(REPLAN_SOURCE_DIR) / "tests/data/experiments/tiny.toml");
+  const auto corridor = std::ranges::find(experiment.scenarios, std::string("tiny-corridor"), &Scenario::name);
+  REQUIRE(corridor != experiment.scenarios.end());
+  using replan::geometry::HiddenObstacles;
+  using replan::geometry::Point;
+  // corridor.rmap: robot half-size 1 and one hidden block [50, 55] x [0, 20], so the robot
+  // collides at x in [49, 56] below y = 21.
+  const Point in_block{52.5, 10}, left_of_block{22.5, 10};
+  const SharedWorldFiles shared({&*corridor});
+  const replan::geometry::Map held = load_true_map(*corridor);
+
+  const auto every = load_collision_checker(*corridor, held, HiddenObstacles::included);
+  const auto known = load_collision_checker(*corridor, held, HiddenObstacles::excluded);
+  CHECK_FALSE(every.is_free(in_block));
+  CHECK(every.is_free(left_of_block));
+  CHECK(known.is_free(in_block));
+  CHECK(every.collision_checks() == 2);  // a copy of its own: the counts start at zero
+
+  // The same scenario with its block moved 30 to the left: not the map shared.
+  replan::geometry::Map moved = held;
+  moved.obstacles.front().box = {{20, 0}, {25, 20}};
+  const auto moved_world = load_collision_checker(*corridor, moved, HiddenObstacles::included);
+  CHECK(moved_world.is_free(in_block));
+  CHECK_FALSE(moved_world.is_free(left_of_block));
+}
