@@ -25,16 +25,11 @@ MapSource map_source(const Scenario& scenario) {
   return {scenario.map, scenario.robot_half_size, scenario.environment};
 }
 
-// The true world's checker and the robot's before it senses anything, for one shared map.
-struct SharedCheckers {
-  geometry::CollisionChecker every_obstacle;
-  geometry::CollisionChecker known_at_start;
-};
-
 // What a SharedWorldFiles holds.
 struct SharedFiles {
   std::map<MapSource, geometry::Map> maps;
-  std::map<MapSource, SharedCheckers> checkers;
+  // By the map, the half-size of the square checked and whether hidden obstacles count.
+  std::map<std::tuple<MapSource, double, geometry::HiddenObstacles>, geometry::CollisionChecker> checkers;
   std::map<std::filesystem::path, std::vector<MovingObstaclePosition>> positions;
 };
 
@@ -70,6 +65,30 @@ geometry::Map read_true_map(const Scenario& scenario) {
   return map;
 }
 
+// The checkers a run of the scenario builds: the robot's in the true world and before it
+// senses anything, and the moving obstacles' squares' in the true world.
+void share_checkers(const Scenario& scenario) {
+  const MapSource source = map_source(scenario);
+  const geometry::Map& map = shared().maps.at(source);
+  std::vector<std::pair<double, geometry::HiddenObstacles>> wanted{
+      {map.robot_half_size, geometry::HiddenObstacles::included},
+      {map.robot_half_size, geometry::HiddenObstacles::excluded}};
+  if (scenario.moving.count > 0) {
+    wanted.emplace_back(scenario.moving.half_size, geometry::HiddenObstacles::included);
+    if (scenario.moving.positions) {
+      for (const auto& position : shared().positions.at(*scenario.moving.positions)) {
+        wanted.emplace_back(position.half_size, geometry::HiddenObstacles::included);
+      }
+    }
+  }
+  for (const auto& [half_size, hidden] : wanted) {
+    if (shared().checkers.contains({source, half_size, hidden})) continue;
+    geometry::Map sized = map;
+    sized.robot_half_size = half_size;
+    shared().checkers.emplace(std::tuple{source, half_size, hidden}, geometry::make_collision_checker(sized, hidden));
+  }
+}
+
 }  // namespace
 
 geometry::Map load_true_map(const Scenario& scenario) {
@@ -78,15 +97,16 @@ geometry::Map load_true_map(const Scenario& scenario) {
   return read_true_map(scenario);
 }
 
-geometry::CollisionChecker load_collision_checker(const Scenario& scenario, const geometry::Map& map,
+geometry::CollisionChecker load_collision_checker(const geometry::Map& map, double half_size,
                                                   geometry::HiddenObstacles hidden) {
-  const auto shared_map = shared().maps.find(map_source(scenario));
-  const bool is_shared_map = shared_map != shared().maps.end() && shared_map->second.bounds == map.bounds &&
-                             shared_map->second.robot_half_size == map.robot_half_size &&
-                             shared_map->second.obstacles == map.obstacles;
-  if (!is_shared_map) return geometry::make_collision_checker(map, hidden);
-  const SharedCheckers& checkers = shared().checkers.at(map_source(scenario));
-  return hidden == geometry::HiddenObstacles::included ? checkers.every_obstacle : checkers.known_at_start;
+  for (const auto& [source, shared_map] : shared().maps) {
+    if (shared_map.bounds != map.bounds || shared_map.obstacles != map.obstacles) continue;
+    const auto found = shared().checkers.find({source, half_size, hidden});
+    if (found != shared().checkers.end()) return found->second;
+  }
+  geometry::Map sized = map;
+  sized.robot_half_size = half_size;
+  return geometry::make_collision_checker(sized, hidden);
 }
 
 SharedWorldFiles::SharedWorldFiles(const std::vector<const Scenario*>& scenarios) {
@@ -94,16 +114,13 @@ SharedWorldFiles::SharedWorldFiles(const std::vector<const Scenario*>& scenarios
   for (const Scenario* scenario : scenarios) {
     try {
       if (!shared().maps.contains(map_source(*scenario))) {
-        const geometry::Map& map = shared().maps.emplace(map_source(*scenario), read_true_map(*scenario)).first->second;
-        shared().checkers.emplace(
-            map_source(*scenario),
-            SharedCheckers{geometry::make_collision_checker(map, geometry::HiddenObstacles::included),
-                           geometry::make_collision_checker(map, geometry::HiddenObstacles::excluded)});
+        shared().maps.emplace(map_source(*scenario), read_true_map(*scenario));
       }
       const std::optional<std::filesystem::path>& positions = scenario->moving.positions;
       if (positions && !shared().positions.contains(*positions)) {
         shared().positions.emplace(*positions, read_moving_positions(*positions));
       }
+      share_checkers(*scenario);
     } catch (const std::exception&) {
       // Left to the runs, which report it in their rows.
     }

@@ -19,10 +19,10 @@ namespace replan::experiments {
 // A copy of the shared map while a SharedWorldFiles holds it.
 geometry::Map load_true_map(const Scenario& scenario);
 
-// A checker loaded with `map`'s obstacles, as make_collision_checker builds it. While a
-// SharedWorldFiles holds the scenario's map and `map` equals it, a copy of the one built
-// from it then.
-geometry::CollisionChecker load_collision_checker(const Scenario& scenario, const geometry::Map& map,
+// A checker of squares of `half_size` among `map`'s obstacles, as make_collision_checker
+// builds it. While a SharedWorldFiles holds a map equal to `map` and built this checker of
+// it, a copy of that one.
+geometry::CollisionChecker load_collision_checker(const geometry::Map& map, double half_size,
                                                   geometry::HiddenObstacles hidden);
 
 // While it lives, load_true_map, load_collision_checker and moving_starts copy these

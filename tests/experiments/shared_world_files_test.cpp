@@ -52,17 +52,20 @@ TEST_CASE("the shared obstacle index serves only the map it was built from", "[s
   const SharedWorldFiles shared({&*corridor});
   const replan::geometry::Map held = load_true_map(*corridor);
 
-  const auto every = load_collision_checker(*corridor, held, HiddenObstacles::included);
-  const auto known = load_collision_checker(*corridor, held, HiddenObstacles::excluded);
+  const auto every = load_collision_checker(held, 1, HiddenObstacles::included);
+  const auto known = load_collision_checker(held, 1, HiddenObstacles::excluded);
   CHECK_FALSE(every.is_free(in_block));
   CHECK(every.is_free(left_of_block));
   CHECK(known.is_free(in_block));
   CHECK(every.collision_checks() == 2);  // a copy of its own: the counts start at zero
+  // A square of half-size 3 collides from x = 47 on.
+  CHECK_FALSE(load_collision_checker(held, 3, HiddenObstacles::included).is_free(Point{47.5, 10}));
+  CHECK(every.is_free(Point{47.5, 10}));
 
   // The same scenario with its block moved 30 to the left: not the map shared.
   replan::geometry::Map moved = held;
   moved.obstacles.front().box = {{20, 0}, {25, 20}};
-  const auto moved_world = load_collision_checker(*corridor, moved, HiddenObstacles::included);
+  const auto moved_world = load_collision_checker(moved, 1, HiddenObstacles::included);
   CHECK(moved_world.is_free(in_block));
   CHECK_FALSE(moved_world.is_free(left_of_block));
 }
