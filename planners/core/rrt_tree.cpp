@@ -20,6 +20,8 @@ void RrtTree::restart(geometry::Point root, geometry::NearestNeighborsKind kind,
   alive_.clear();
   keys_.clear();
   next_key_ = 0;
+  first_uncompacted_key_ = 0;
+  compacted_count_ = 0;
   live_count_ = 0;
   keeps_extents_ = extents == SubtreeExtents::kept;
   extents_.clear();
@@ -169,12 +171,16 @@ std::vector<std::size_t> RrtTree::compact() {
   root_ = renumbered[root_];
   indexed_bound_ = new_indexed_bound;
   extended_bound_ = live;
+  first_uncompacted_key_ = next_key_;
+  compacted_count_ = live;
   return renumbered;
 }
 
 // The keys ascend with the node ids, removed nodes' included.
 std::size_t RrtTree::node_of_key(std::size_t key) const {
-  return static_cast<std::size_t>(std::lower_bound(keys_.begin(), keys_.end(), key) - keys_.begin());
+  if (key >= first_uncompacted_key_) return compacted_count_ + (key - first_uncompacted_key_);
+  const auto compacted_end = keys_.begin() + static_cast<std::ptrdiff_t>(compacted_count_);
+  return static_cast<std::size_t>(std::lower_bound(keys_.begin(), compacted_end, key) - keys_.begin());
 }
 
 // As the last child, as a list of children appends.

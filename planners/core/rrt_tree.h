@@ -138,6 +138,8 @@ class RrtTree {
   void detach_from_parent(std::size_t node);
   // Inserts the live nodes added since the last query into the index.
   void index_new_nodes() const;
+  // Constant time for the nodes added since the last compaction (all of them in a tree
+  // never compacted), a binary search over the older ones.
   std::size_t node_of_key(std::size_t key) const;
   // Grows the boxes by the nodes added since the last question.
   void extend_by_new_nodes() const;
@@ -147,10 +149,14 @@ class RrtTree {
   std::vector<geometry::Point> points_;
   std::vector<std::size_t> parents_;
   std::vector<Links> links_;
-  std::vector<bool> alive_;
+  std::vector<char> alive_;  // not vector<bool>: a byte is cheaper to append and read
   // The node's id in the index: the id it was added under, ascending with the node ids.
   std::vector<std::size_t> keys_;
   std::size_t next_key_ = 0;
+  // The nodes added since the last compaction have consecutive keys from this one, and
+  // ids from compacted_count_: below it, the keys have gaps where nodes were removed.
+  std::size_t first_uncompacted_key_ = 0;
+  std::size_t compacted_count_ = 0;
   std::size_t live_count_ = 0;
   bool keeps_extents_;
   // Empty unless kept. At and above extended_bound_, a node's box holds only its own edge
