@@ -9,7 +9,10 @@ namespace replan::planners {
 
 BidirectionalRrt::BidirectionalRrt(geometry::Point start, geometry::Point goal, geometry::NearestNeighborsKind kind,
                                    geometry::LookupCounter& lookups, geometry::ObstacleScope scope)
-    : goal_(goal), scope_(scope), start_tree_(start, kind, lookups), goal_tree_(goal, kind, lookups) {}
+    : goal_(goal), scope_(scope), start_tree_(start, kind, lookups), goal_tree_(goal, kind, lookups) {
+  start_tree_.reserve(reserved_nodes_per_tree);
+  goal_tree_.reserve(reserved_nodes_per_tree);
+}
 
 bool BidirectionalRrt::iterate(Random& random, const geometry::CollisionChecker& known) {
   if (joint_) return true;
