@@ -137,10 +137,11 @@ bool reaches_goal(const planners::Path& path, geometry::Point start, geometry::P
   return path.size() >= 2 && path.front() == start && path.back() == goal;
 }
 
+// `known` is the problem's checker, built once per problem rather than once per run: its
+// counters restart here, and nothing else in it changes with the questions asked.
 RaceRun race(const Problem& problem, const Contender& contender, const planners::ParameterValues& parameters, int seed,
-             double timeout_seconds, const geometry::PenetrationChecker& exact) {
-  const geometry::CollisionChecker known =
-      geometry::make_collision_checker(problem.map, geometry::HiddenObstacles::included);
+             double timeout_seconds, geometry::CollisionChecker& known, const geometry::PenetrationChecker& exact) {
+  known.reset_collision_checks();
   geometry::LookupCounter lookups;
   const planners::WorldChanges no_changes;
   const planners::PlanningContext context{problem.start, problem.goal, known, no_changes, 0};
@@ -246,12 +247,14 @@ void run_bench(const BenchOptions& options, std::ostream& out) {
   out << "| problem | planner | solved | invalid paths | median ms | ratio | C.C. | N.N. |\n";
   out << "|---|---|---|---|---|---|---|---|\n";
   for (std::size_t p = 0; p < problems.size(); ++p) {
+    geometry::CollisionChecker known =
+        geometry::make_collision_checker(problems[p].map, geometry::HiddenObstacles::included);
     const geometry::PenetrationChecker exact(problems[p].map);
     std::vector<Summary> summaries;
     for (std::size_t c = 0; c < contenders.size(); ++c) {
       std::vector<RaceRun> runs;
       for (int seed = 0; seed < options.seeds; ++seed) {
-        runs.push_back(race(problems[p], contenders[c], parameters[p][c], seed, options.timeout_seconds, exact));
+        runs.push_back(race(problems[p], contenders[c], parameters[p][c], seed, options.timeout_seconds, known, exact));
         if (runs_file) {
           const RaceRun& run = runs.back();
           *runs_file << csv_line({problems[p].name, contenders[c].label, std::to_string(seed),
