@@ -33,9 +33,10 @@ class BidirectionalRrt {
   void append_edges(std::vector<geometry::Segment>& out) const;
 
  private:
-  // Room for a typical search's trees from the start (a few hundred nodes each on the
-  // thesis's maps), so that growing them copies nothing; bigger trees still double.
-  static constexpr std::size_t reserved_nodes_per_tree = 512;
+  // Room for most searches' trees from the start (a few hundred nodes each on the thesis's
+  // maps), so that growing them copies nothing; bigger trees still double. Much more (4096)
+  // measured slower: arrays that large come from the system as fresh pages every search.
+  static constexpr std::size_t reserved_nodes_per_tree = 1024;
 
   struct Joint {
     std::size_t start_node;
