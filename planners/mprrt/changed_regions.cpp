@@ -59,20 +59,6 @@ ChangedRegions::ChangedRegions(std::vector<geometry::Box> regions) : regions_(st
   }
 }
 
-// One monotone mapping for filing and asking, clamped to the grid: two boxes that overlap
-// share a point, whose cell is in both boxes' ranges, so the grid loses no overlap. The
-// conversion truncates, which for the positive offsets left is the floor.
-int ChangedRegions::cell_of(double value, double origin, int count) const {
-  const double cell = (value - origin) * inverse_cell_size_;
-  if (!(cell > 0)) return 0;
-  return cell >= count ? count - 1 : static_cast<int>(cell);
-}
-
-ChangedRegions::CellRange ChangedRegions::cells_of(const geometry::Box& box) const {
-  return {cell_of(box.min.x, extent_.min.x, columns_), cell_of(box.max.x, extent_.min.x, columns_),
-          cell_of(box.min.y, extent_.min.y, rows_), cell_of(box.max.y, extent_.min.y, rows_)};
-}
-
 bool ChangedRegions::meet(const geometry::Box& box) const {
   if (regions_.empty() || !geometry::overlaps(box, extent_)) return false;
   const CellRange range = cells_of(box);

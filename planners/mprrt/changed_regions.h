@@ -33,8 +33,20 @@ class ChangedRegions {
   struct CellRange {
     int first_column, last_column, first_row, last_row;
   };
-  CellRange cells_of(const geometry::Box& box) const;
-  int cell_of(double value, double origin, int count) const;
+  // In the header so that meet(), called for every edge and subtree box a walk tests,
+  // inlines them.
+  CellRange cells_of(const geometry::Box& box) const {
+    return {cell_of(box.min.x, extent_.min.x, columns_), cell_of(box.max.x, extent_.min.x, columns_),
+            cell_of(box.min.y, extent_.min.y, rows_), cell_of(box.max.y, extent_.min.y, rows_)};
+  }
+  // One monotone mapping for filing and asking, clamped to the grid: two boxes that overlap
+  // share a point, whose cell is in both boxes' ranges, so the grid loses no overlap. The
+  // conversion truncates, which for the positive offsets left is the floor.
+  int cell_of(double value, double origin, int count) const {
+    const double cell = (value - origin) * inverse_cell_size_;
+    if (!(cell > 0)) return 0;
+    return cell >= count ? count - 1 : static_cast<int>(cell);
+  }
 
   std::vector<geometry::Box> regions_;
   geometry::Box extent_{};  // of all the regions

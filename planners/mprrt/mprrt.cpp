@@ -148,7 +148,7 @@ void MpRrt::prune(const PlanningContext& context, std::size_t new_edge_child) {
       forest_.save(*start_tree_, head);
       return;
     }
-    RrtTree piece = forest_.new_tree(start_tree_->point(head), setup_.nearest_neighbors, SubtreeExtents::kept);
+    RrtTree piece = new_goal_tree(start_tree_->point(head));
     const std::vector<GraftedNode> grafted = graft_subtree(piece, piece.root(), *start_tree_, head);
     piece.reroot(grafted_id(grafted, *goal_node_));
     goal_tree_ = std::move(piece);
@@ -190,8 +190,16 @@ void MpRrt::merge(std::size_t start_node, std::size_t goal_tree_node) {
   const std::size_t goal = goal_tree_->root();
   goal_tree_->reroot(goal_tree_node);
   goal_node_ = grafted_id(graft_subtree(*start_tree_, start_node, *goal_tree_, goal_tree_node), goal);
-  forest_.recycle(std::move(*goal_tree_));
+  merged_goal_tree_ = std::move(goal_tree_);
   goal_tree_.reset();
+}
+
+RrtTree MpRrt::new_goal_tree(geometry::Point root) {
+  if (!merged_goal_tree_) return forest_.new_tree(root, setup_.nearest_neighbors, SubtreeExtents::kept);
+  RrtTree tree = std::move(*merged_goal_tree_);
+  merged_goal_tree_.reset();
+  tree.restart(root, setup_.nearest_neighbors, SubtreeExtents::kept);
+  return tree;
 }
 
 void MpRrt::publish_branch(std::size_t node) {

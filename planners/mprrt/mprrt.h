@@ -88,6 +88,9 @@ class MpRrt final : public Planner {
   // One iteration of the search; true once the goal is in the start tree.
   bool iterate(const PlanningContext& context);
   void merge(std::size_t start_node, std::size_t goal_tree_node);
+  // A tree with just `root` for the goal piece of a cut, in the last merged goal tree's
+  // storage: that is about the piece's size, where a forest spare is most often far smaller.
+  RrtTree new_goal_tree(geometry::Point root);
   void publish_branch(std::size_t node);
 
   PlannerSetup setup_;
@@ -97,6 +100,8 @@ class MpRrt final : public Planner {
   std::optional<RrtTree> goal_tree_;      // rooted at the goal while the trees are apart
   std::optional<std::size_t> goal_node_;  // the goal's node in the start tree once merged
   Forest forest_;
+  // The goal tree's storage once merged, kept for the next goal piece.
+  std::optional<RrtTree> merged_goal_tree_;
   bool sample_goal_next_ = true;
   std::vector<std::size_t> path_nodes_;  // the start tree's nodes under path_'s waypoints
 };
