@@ -1,6 +1,7 @@
 #include "planners/mprrt/changed_regions.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "geometry/exact/box_ops.h"
@@ -57,15 +58,26 @@ ChangedRegions::ChangedRegions(std::vector<geometry::Box> regions) : regions_(st
   for (std::size_t index = 0; index < regions_.size(); ++index) {
     for_each_cell(regions_[index], [&](std::size_t cell) { filed_[next[cell]++] = index; });
   }
+  row_occupied_.assign(static_cast<std::size_t>(rows_), 0);
+  for (std::size_t cell = 0; cell < cell_count; ++cell) {
+    if (cell_starts_[cell] != cell_starts_[cell + 1]) {
+      row_occupied_[cell / static_cast<std::size_t>(columns_)] |= std::uint64_t{1}
+                                                                  << (cell % static_cast<std::size_t>(columns_));
+    }
+  }
 }
 
 bool ChangedRegions::meet(const geometry::Box& box) const {
   if (regions_.empty() || !geometry::overlaps(box, extent_)) return false;
   const CellRange range = cells_of(box);
+  // The range's columns, first_column .. last_column, as bits (last_column < 64).
+  const std::uint64_t columns =
+      ((std::uint64_t{2} << range.last_column) - 1) & ~((std::uint64_t{1} << range.first_column) - 1);
   for (int row = range.first_row; row <= range.last_row; ++row) {
     const std::size_t row_start = static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_);
-    for (int column = range.first_column; column <= range.last_column; ++column) {
-      const std::size_t cell = row_start + static_cast<std::size_t>(column);
+    for (std::uint64_t occupied = row_occupied_[static_cast<std::size_t>(row)] & columns; occupied != 0;
+         occupied &= occupied - 1) {
+      const std::size_t cell = row_start + static_cast<std::size_t>(std::countr_zero(occupied));
       for (std::size_t at = cell_starts_[cell]; at < cell_starts_[cell + 1]; ++at) {
         if (geometry::overlaps(box, regions_[filed_[at]])) return true;
       }

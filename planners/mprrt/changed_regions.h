@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "geometry/exact/primitives.h"
@@ -57,6 +58,10 @@ class ChangedRegions {
   // c = row * columns_ + column.
   std::vector<std::size_t> cell_starts_;
   std::vector<std::size_t> filed_;
+  // Bit `column` of row_occupied_[row] is set if the cell holds a region (a row has at most
+  // max_cells_per_side = 64 cells): a box over empty cells, most of those a walk tests that
+  // meet no region, is answered a row at a time.
+  std::vector<std::uint64_t> row_occupied_;
 };
 
 }  // namespace replan::planners
