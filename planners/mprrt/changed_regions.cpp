@@ -9,6 +9,8 @@
 namespace replan::planners {
 namespace {
 
+static_assert(ChangedRegions::max_cells_per_side <= 64, "a row's cells are the bits of one 64-bit mask");
+
 std::vector<geometry::Box> inflated_changes(const WorldChanges& changes, double robot_half_size) {
   std::vector<geometry::Box> regions;
   regions.reserve(changes.appeared.size() + changes.moved.size());
