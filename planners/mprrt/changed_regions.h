@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "geometry/exact/primitives.h"
@@ -33,8 +34,20 @@ class ChangedRegions {
   struct CellRange {
     int first_column, last_column, first_row, last_row;
   };
-  CellRange cells_of(const geometry::Box& box) const;
-  int cell_of(double value, double origin, int count) const;
+  // In the header so that meet(), called for every edge and subtree box a walk tests,
+  // inlines them.
+  CellRange cells_of(const geometry::Box& box) const {
+    return {cell_of(box.min.x, extent_.min.x, columns_), cell_of(box.max.x, extent_.min.x, columns_),
+            cell_of(box.min.y, extent_.min.y, rows_), cell_of(box.max.y, extent_.min.y, rows_)};
+  }
+  // One monotone mapping for filing and asking, clamped to the grid: two boxes that overlap
+  // share a point, whose cell is in both boxes' ranges, so the grid loses no overlap. The
+  // conversion truncates, which for the positive offsets left is the floor.
+  int cell_of(double value, double origin, int count) const {
+    const double cell = (value - origin) * inverse_cell_size_;
+    if (!(cell > 0)) return 0;
+    return cell >= count ? count - 1 : static_cast<int>(cell);
+  }
 
   std::vector<geometry::Box> regions_;
   geometry::Box extent_{};  // of all the regions
@@ -45,6 +58,10 @@ class ChangedRegions {
   // c = row * columns_ + column.
   std::vector<std::size_t> cell_starts_;
   std::vector<std::size_t> filed_;
+  // Bit `column` of row_occupied_[row] is set if the cell holds a region (a row has at most
+  // max_cells_per_side = 64 cells): a box over empty cells, most of those a walk tests that
+  // meet no region, is answered a row at a time.
+  std::vector<std::uint64_t> row_occupied_;
 };
 
 }  // namespace replan::planners
