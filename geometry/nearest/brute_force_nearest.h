@@ -112,9 +112,20 @@ inline void PointColumns::scan_nearest(std::size_t begin, std::size_t end, Point
   for (std::size_t block = begin; block < end; block += block_size) {
     const std::size_t block_end = std::min(end, block + block_size);
     if (!any_within(block, block_end, query, best.squared_distance)) continue;
+    // Offering every point would branch unpredictably on each; instead find the block's
+    // least (distance, id) without branches and offer that. Some point is within the
+    // bound, so the one found is real even if its distance overflowed to infinity.
+    NearestCandidate closest;
+    closest.id = std::numeric_limits<std::size_t>::max();
     for (std::size_t slot = block; slot < block_end; ++slot) {
-      best.offer(squared_distance(slot, query), ids_[slot]);
+      const double candidate = squared_distance(slot, query);
+      const std::size_t id = ids_[slot];
+      const bool closer =
+          candidate < closest.squared_distance || (candidate == closest.squared_distance && id < closest.id);
+      closest.squared_distance = closer ? candidate : closest.squared_distance;
+      closest.id = closer ? id : closest.id;
     }
+    best.offer(closest.squared_distance, closest.id);
   }
 }
 

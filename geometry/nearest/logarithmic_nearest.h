@@ -63,10 +63,11 @@ class StaticKdTree {
     int axis = 0;  // 0 splits x, 1 splits y
   };
 
-  // A lower bound on the distance from the query to a cell, per axis.
+  // A lower bound on the distance from the query to a cell, per axis. Left uninitialised
+  // by default so that a search's stack of pending cells costs nothing to set up.
   struct CellGap {
-    double x = 0;
-    double y = 0;
+    double x;
+    double y;
     double squared() const { return x * x + y * y; }
   };
 

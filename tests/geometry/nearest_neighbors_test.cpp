@@ -255,6 +255,53 @@ TEST_CASE("nearest breaks ties by the smallest id", "[nearest]") {
   }
 }
 
+// The twelve lattice points at distance 5 from the origin, spread over a full block of 64
+// points and through the trees of the logarithmic method, with ids that do not follow the
+// order of insertion; as many filler points at distance 6 or more keep them company.
+TEST_CASE("ties at equal distance resolve to the smallest id across blocks and trees", "[nearest]") {
+  constexpr std::array<Point, 12> circle{
+      {{3, 4}, {-4, 3}, {0, -5}, {5, 0}, {-3, -4}, {4, -3}, {0, 5}, {-5, 0}, {4, 3}, {-3, 4}, {3, -4}, {-4, -3}}};
+  constexpr std::array<std::size_t, 12> ids{77, 31, 90, 12, 58, 403, 250, 19, 64, 300, 145, 7};
+  LookupCounter counter;
+  for (const auto kind : all_kinds) {
+    for (const std::size_t fillers : {0, 51, 52, 116, 500}) {
+      INFO(to_string(kind) << ", " << fillers << " fillers");
+      const auto index = make_nearest_neighbors(kind, counter);
+      for (std::size_t i = 0; i < circle.size(); ++i) index->insert(ids[i], circle[i]);
+      for (std::size_t i = 0; i < fillers; ++i) {
+        const double angle = static_cast<double>(i);
+        index->insert(1000 + i, {(6 + angle / 100) * std::cos(angle), (6 + angle / 100) * std::sin(angle)});
+      }
+      // Ids 7, 12, 19 in turn are the smallest of those left.
+      CHECK(index->nearest({0, 0}) == 7u);
+      index->remove(7);
+      CHECK(index->nearest({0, 0}) == 12u);
+      index->remove(12);
+      CHECK(index->nearest({0, 0}) == 19u);
+      index->insert(5, {0, 5});  // a duplicate of id 250's point, with a smaller id
+      CHECK(index->nearest({0, 0}) == 5u);
+      CHECK(index->nearest({0, 5.25}) == 5u);
+    }
+  }
+}
+
+// Coordinates near 1e200 make every squared distance overflow to infinity: all points are
+// then equally far, and the smallest id wins, as a scan with `<` finds.
+TEST_CASE("squared distances that overflow still pick the smallest id", "[nearest]") {
+  LookupCounter counter;
+  for (const auto kind : all_kinds) {
+    for (const std::size_t count : {3, 64, 65, 200}) {
+      INFO(to_string(kind) << ", " << count << " points");
+      const auto index = make_nearest_neighbors(kind, counter);
+      for (std::size_t i = 0; i < count; ++i) {
+        const double side = i % 2 == 0 ? 1e200 : -1e200;
+        index->insert(count + 10 - i, {side, side * static_cast<double>(i % 5)});
+      }
+      CHECK(index->nearest({0, 0}) == 11u);
+    }
+  }
+}
+
 TEST_CASE("within_radius is a closed disc, sorted by id", "[nearest]") {
   LookupCounter counter;
   for (const auto kind : all_kinds) {
