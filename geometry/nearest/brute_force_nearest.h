@@ -79,20 +79,34 @@ class PointColumns {
                    std::uint64_t& visited) const;
 
  private:
-  // Most blocks hold nothing as close as the bound; a branch-free pass the compiler
-  // vectorises tells so, and only the other blocks are scanned point by point.
+  // Most blocks hold nothing as close as the bound; a branch-free pass that computes the
+  // least squared distance of a block, two points at a time, tells so, and only the other
+  // blocks are looked at point by point.
   static constexpr std::size_t block_size = 64;
 
-  bool any_within(std::size_t begin, std::size_t end, Point query, double squared_bound) const {
+  // The least squared distance from the query over the slots [begin, end), tombstones
+  // skipped; infinity if there is none.
+  double least_squared_distance(std::size_t begin, std::size_t end, Point query) const {
+    using Pair = double __attribute__((vector_size(2 * sizeof(double))));
     const double* xs = xs_.data();
     const double* ys = ys_.data();
-    double found = 0;  // a double flag keeps the loop in one type, which lets it vectorise
-    for (std::size_t slot = begin; slot < end; ++slot) {
-      const double dx = xs[slot] - query.x;
-      const double dy = ys[slot] - query.y;
-      found = dx * dx + dy * dy <= squared_bound ? 1.0 : found;
+    const Pair query_x{query.x, query.x};
+    const Pair query_y{query.y, query.y};
+    constexpr double infinity = std::numeric_limits<double>::infinity();
+    Pair least{infinity, infinity};
+    std::size_t slot = begin;
+    for (; slot + 2 <= end; slot += 2) {
+      const Pair dx = Pair{xs[slot], xs[slot + 1]} - query_x;
+      const Pair dy = Pair{ys[slot], ys[slot + 1]} - query_y;
+      const Pair candidate = dx * dx + dy * dy;
+      least = candidate < least ? candidate : least;  // NaN compares false: skips tombstones
     }
-    return found != 0;
+    double result = least[1] < least[0] ? least[1] : least[0];
+    if (slot < end) {
+      const double candidate = squared_distance(slot, query);
+      result = candidate < result ? candidate : result;
+    }
+    return result;
   }
   double squared_distance(std::size_t slot, Point query) const {
     const double dx = xs_[slot] - query.x;
@@ -111,21 +125,12 @@ inline void PointColumns::scan_nearest(std::size_t begin, std::size_t end, Point
   visited += end - begin;
   for (std::size_t block = begin; block < end; block += block_size) {
     const std::size_t block_end = std::min(end, block + block_size);
-    if (!any_within(block, block_end, query, best.squared_distance)) continue;
-    // Offering every point would branch unpredictably on each; instead find the block's
-    // least (distance, id) without branches and offer that. Some point is within the
-    // bound, so the one found is real even if its distance overflowed to infinity.
-    NearestCandidate closest;
-    closest.id = std::numeric_limits<std::size_t>::max();
+    const double least = least_squared_distance(block, block_end, query);
+    if (!(least <= best.squared_distance)) continue;
+    // Only points at exactly the least distance can win; usually there is one.
     for (std::size_t slot = block; slot < block_end; ++slot) {
-      const double candidate = squared_distance(slot, query);
-      const std::size_t id = ids_[slot];
-      const bool closer =
-          candidate < closest.squared_distance || (candidate == closest.squared_distance && id < closest.id);
-      closest.squared_distance = closer ? candidate : closest.squared_distance;
-      closest.id = closer ? id : closest.id;
+      if (squared_distance(slot, query) == least) best.offer(least, ids_[slot]);
     }
-    best.offer(closest.squared_distance, closest.id);
   }
 }
 
@@ -134,7 +139,7 @@ inline void PointColumns::scan_within(std::size_t begin, std::size_t end, Point 
   visited += end - begin;
   for (std::size_t block = begin; block < end; block += block_size) {
     const std::size_t block_end = std::min(end, block + block_size);
-    if (!any_within(block, block_end, query, squared_bound)) continue;
+    if (!(least_squared_distance(block, block_end, query) <= squared_bound)) continue;
     for (std::size_t slot = block; slot < block_end; ++slot) {
       if (squared_distance(slot, query) <= squared_bound) out.push_back(ids_[slot]);
     }
