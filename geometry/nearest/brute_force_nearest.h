@@ -84,21 +84,31 @@ class PointColumns {
   // blocks are looked at point by point.
   static constexpr std::size_t block_size = 64;
 
+  // Two points at once, for the compiler to vectorise (GCC's and Clang's vector extension).
+  using Pair = double __attribute__((vector_size(2 * sizeof(double))));
+
+  // The squared distances of slots `slot` and `slot + 1`. The passes over a block compute
+  // every distance by this or by squared_distance() for the same slots, so a point's
+  // distance is the same number in each pass.
+  Pair squared_distances(std::size_t slot, Point query) const {
+    const Pair dx = Pair{xs_[slot], xs_[slot + 1]} - Pair{query.x, query.x};
+    const Pair dy = Pair{ys_[slot], ys_[slot + 1]} - Pair{query.y, query.y};
+    return dx * dx + dy * dy;
+  }
+  double squared_distance(std::size_t slot, Point query) const {
+    const double dx = xs_[slot] - query.x;
+    const double dy = ys_[slot] - query.y;
+    return dx * dx + dy * dy;
+  }
+
   // The least squared distance from the query over the slots [begin, end), tombstones
   // skipped; infinity if there is none.
   double least_squared_distance(std::size_t begin, std::size_t end, Point query) const {
-    using Pair = double __attribute__((vector_size(2 * sizeof(double))));
-    const double* xs = xs_.data();
-    const double* ys = ys_.data();
-    const Pair query_x{query.x, query.x};
-    const Pair query_y{query.y, query.y};
     constexpr double infinity = std::numeric_limits<double>::infinity();
     Pair least{infinity, infinity};
     std::size_t slot = begin;
     for (; slot + 2 <= end; slot += 2) {
-      const Pair dx = Pair{xs[slot], xs[slot + 1]} - query_x;
-      const Pair dy = Pair{ys[slot], ys[slot + 1]} - query_y;
-      const Pair candidate = dx * dx + dy * dy;
+      const Pair candidate = squared_distances(slot, query);
       least = candidate < least ? candidate : least;  // NaN compares false: skips tombstones
     }
     double result = least[1] < least[0] ? least[1] : least[0];
@@ -107,11 +117,6 @@ class PointColumns {
       result = candidate < result ? candidate : result;
     }
     return result;
-  }
-  double squared_distance(std::size_t slot, Point query) const {
-    const double dx = xs_[slot] - query.x;
-    const double dy = ys_[slot] - query.y;
-    return dx * dx + dy * dy;
   }
 
   std::vector<double> xs_;
@@ -128,9 +133,14 @@ inline void PointColumns::scan_nearest(std::size_t begin, std::size_t end, Point
     const double least = least_squared_distance(block, block_end, query);
     if (!(least <= best.squared_distance)) continue;
     // Only points at exactly the least distance can win; usually there is one.
-    for (std::size_t slot = block; slot < block_end; ++slot) {
-      if (squared_distance(slot, query) == least) best.offer(least, ids_[slot]);
+    const Pair least_pair{least, least};
+    std::size_t slot = block;
+    for (; slot + 2 <= block_end; slot += 2) {
+      const auto equal = squared_distances(slot, query) == least_pair;
+      if (equal[0] != 0) best.offer(least, ids_[slot]);
+      if (equal[1] != 0) best.offer(least, ids_[slot + 1]);
     }
+    if (slot < block_end && squared_distance(slot, query) == least) best.offer(least, ids_[slot]);
   }
 }
 
