@@ -79,25 +79,44 @@ class PointColumns {
                    std::uint64_t& visited) const;
 
  private:
-  // Most blocks hold nothing as close as the bound; a branch-free pass the compiler
-  // vectorises tells so, and only the other blocks are scanned point by point.
+  // Most blocks hold nothing as close as the bound; a branch-free pass that computes the
+  // least squared distance of a block, two points at a time, tells so, and only the other
+  // blocks are looked at point by point.
   static constexpr std::size_t block_size = 64;
 
-  bool any_within(std::size_t begin, std::size_t end, Point query, double squared_bound) const {
-    const double* xs = xs_.data();
-    const double* ys = ys_.data();
-    double found = 0;  // a double flag keeps the loop in one type, which lets it vectorise
-    for (std::size_t slot = begin; slot < end; ++slot) {
-      const double dx = xs[slot] - query.x;
-      const double dy = ys[slot] - query.y;
-      found = dx * dx + dy * dy <= squared_bound ? 1.0 : found;
-    }
-    return found != 0;
+  // Two points at once, for the compiler to vectorise (GCC's and Clang's vector extension).
+  using Pair = double __attribute__((vector_size(2 * sizeof(double))));
+
+  // The squared distances of slots `slot` and `slot + 1`. The passes over a block compute
+  // every distance by this or by squared_distance() for the same slots, so a point's
+  // distance is the same number in each pass.
+  Pair squared_distances(std::size_t slot, Point query) const {
+    const Pair dx = Pair{xs_[slot], xs_[slot + 1]} - Pair{query.x, query.x};
+    const Pair dy = Pair{ys_[slot], ys_[slot + 1]} - Pair{query.y, query.y};
+    return dx * dx + dy * dy;
   }
   double squared_distance(std::size_t slot, Point query) const {
     const double dx = xs_[slot] - query.x;
     const double dy = ys_[slot] - query.y;
     return dx * dx + dy * dy;
+  }
+
+  // The least squared distance from the query over the slots [begin, end), tombstones
+  // skipped; infinity if there is none.
+  double least_squared_distance(std::size_t begin, std::size_t end, Point query) const {
+    constexpr double infinity = std::numeric_limits<double>::infinity();
+    Pair least{infinity, infinity};
+    std::size_t slot = begin;
+    for (; slot + 2 <= end; slot += 2) {
+      const Pair candidate = squared_distances(slot, query);
+      least = candidate < least ? candidate : least;  // NaN compares false: skips tombstones
+    }
+    double result = least[1] < least[0] ? least[1] : least[0];
+    if (slot < end) {
+      const double candidate = squared_distance(slot, query);
+      result = candidate < result ? candidate : result;
+    }
+    return result;
   }
 
   std::vector<double> xs_;
@@ -111,10 +130,17 @@ inline void PointColumns::scan_nearest(std::size_t begin, std::size_t end, Point
   visited += end - begin;
   for (std::size_t block = begin; block < end; block += block_size) {
     const std::size_t block_end = std::min(end, block + block_size);
-    if (!any_within(block, block_end, query, best.squared_distance)) continue;
-    for (std::size_t slot = block; slot < block_end; ++slot) {
-      best.offer(squared_distance(slot, query), ids_[slot]);
+    const double least = least_squared_distance(block, block_end, query);
+    if (!(least <= best.squared_distance)) continue;
+    // Only points at exactly the least distance can win; usually there is one.
+    const Pair least_pair{least, least};
+    std::size_t slot = block;
+    for (; slot + 2 <= block_end; slot += 2) {
+      const auto equal = squared_distances(slot, query) == least_pair;
+      if (equal[0] != 0) best.offer(least, ids_[slot]);
+      if (equal[1] != 0) best.offer(least, ids_[slot + 1]);
     }
+    if (slot < block_end && squared_distance(slot, query) == least) best.offer(least, ids_[slot]);
   }
 }
 
@@ -123,7 +149,7 @@ inline void PointColumns::scan_within(std::size_t begin, std::size_t end, Point 
   visited += end - begin;
   for (std::size_t block = begin; block < end; block += block_size) {
     const std::size_t block_end = std::min(end, block + block_size);
-    if (!any_within(block, block_end, query, squared_bound)) continue;
+    if (!(least_squared_distance(block, block_end, query) <= squared_bound)) continue;
     for (std::size_t slot = block; slot < block_end; ++slot) {
       if (squared_distance(slot, query) <= squared_bound) out.push_back(ids_[slot]);
     }
