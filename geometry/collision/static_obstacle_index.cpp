@@ -31,19 +31,11 @@ class EntryBounds {
     x_threshold_ = threshold(parameter, dx_);
     y_threshold_ = threshold(parameter, dy_);
   }
+  bool later_on_y(const Box& b) const { return y_ahead(b) > y_threshold_; }
   bool cannot_come_first(const Box& b) const {
     const bool later_on_x = x_ahead(b) > x_threshold_;
     const bool later_on_y = y_ahead(b) > y_threshold_;
     return later_on_x | later_on_y;
-  }
-
-  // At least entry_parameter(s, box) for a box the segment meets.
-  double at_most(const Box& b) const {
-    const double x_entry = dx_ == 0 ? 0 : x_ahead(b) * inverse_dx_;
-    const double y_entry = dy_ == 0 ? 0 : y_ahead(b) * inverse_dy_;
-    const double entry = std::max(x_entry, y_entry);
-    if (!std::isfinite(entry) || !(usable(dx_) || dx_ == 0) || !(usable(dy_) || dy_ == 0)) return 1;
-    return std::min(std::max(entry + std::abs(entry) * 0x1p-48 + 0x1p-1000, 0.0), 1.0);
   }
 
  private:
@@ -59,18 +51,29 @@ class EntryBounds {
 
   Point source_;
   double dx_, dy_;
-  double inverse_dx_ = usable(dx_) ? 1 / std::abs(dx_) : 0;
-  double inverse_dy_ = usable(dy_) ? 1 / std::abs(dy_) : 0;
   double x_threshold_ = no_threshold;
   double y_threshold_ = no_threshold;
 };
+
+// Files the entry just inserted at `position` (the end of the cell starting at
+// `cell_begin`) into `order`, the cells' entries as indices sorted by `before` within each cell.
+template <class Before>
+void file_in_order(std::vector<std::uint32_t>& order, const std::vector<IndexedBox>& entries, std::uint32_t cell_begin,
+                   std::uint32_t position, Before before) {
+  for (std::uint32_t& index : order) index += index >= position ? 1 : 0;
+  const auto cell = order.begin() + cell_begin;
+  const auto at = std::upper_bound(cell, order.begin() + position, position, [&](std::uint32_t a, std::uint32_t b) {
+    return before(entries[a].box, entries[b].box);
+  });
+  order.insert(at, position);
+}
 
 }  // namespace
 
 StaticObstacleIndex::StaticObstacleIndex(const Box& domain, double cell_size)
     : grid_(domain, cell_size),
       rows_(static_cast<std::size_t>(grid_.rows()),
-            Row{{}, std::vector<std::uint32_t>(static_cast<std::size_t>(grid_.columns()) + 1, 0)}) {}
+            Row{{}, {}, std::vector<std::uint32_t>(static_cast<std::size_t>(grid_.columns()) + 1, 0), {}, {}}) {}
 
 void StaticObstacleIndex::insert(ObstacleId id, const Box& box) {
   boxes_.push_back({box, id});
@@ -81,6 +84,14 @@ void StaticObstacleIndex::insert(ObstacleId id, const Box& box) {
       // Last in its cell: the later cells' runs shift up by one.
       const auto cell_end = row.column_starts.begin() + column + 1;
       row.entries.insert(row.entries.begin() + *cell_end, {box, id});
+      const int reach = (column > range.first_column ? lesser_column : 0) |
+                        (column < range.last_column ? greater_column : 0) | (r > range.first_row ? lesser_row : 0) |
+                        (r < range.last_row ? greater_row : 0);
+      row.reaches.insert(row.reaches.begin() + *cell_end, static_cast<std::uint8_t>(reach));
+      file_in_order(row.by_min_y, row.entries, *(cell_end - 1), *cell_end,
+                    [](const Box& a, const Box& b) { return a.min.y < b.min.y; });
+      file_in_order(row.by_max_y_falling, row.entries, *(cell_end - 1), *cell_end,
+                    [](const Box& a, const Box& b) { return a.max.y > b.max.y; });
       for (auto start = cell_end; start != row.column_starts.end(); ++start) ++*start;
     }
   }
@@ -102,7 +113,8 @@ bool StaticObstacleIndex::is_free(const Segment& s, CollisionWork& work) const {
   std::uint64_t cells = 0;
   std::uint64_t tested = 0;
   const exact::SegmentBoxTest meets(s);
-  const bool blocked = grid_.walk_rows(s, [&](const RowWalk& walk) { return row_has_hit(walk, meets, cells, tested); });
+  const bool blocked =
+      grid_.walk_rows(s, [&](const RowWalk& walk) { return row_hit(walk, meets, cells, tested) != no_hit; });
   work.cells_walked += cells;
   work.static_rectangles_tested += tested;
   return !blocked;
@@ -114,14 +126,33 @@ std::optional<Contact> StaticObstacleIndex::first_contact(const Segment& s, Coll
   const exact::SegmentBoxTest meets(s);
   EntryBounds entry_bounds(s);
   std::optional<Contact> first;
+  // A box filed in the cell walked just before this one in its row, or in this column of
+  // the row walked before, has been decided already: met and kept, or not first.
+  const int row_step = s.target.y < s.source.y ? -1 : 1;
+  const bool going_down = s.target.y > s.source.y;
+  const std::uint8_t from_previous_column_bit = s.target.x < s.source.x ? greater_column : lesser_column;
+  const std::uint8_t from_previous_row_bit = row_step < 0 ? greater_row : lesser_row;
+  bool previous_row_walked = false;
+  int previous_first_column = 0;
+  int previous_last_column = -1;
   grid_.walk_rows(s, [&](const RowWalk& walk) {
     // Until a box is met no cell can end the walk, so a row without one is a plain scan.
     const Row& row = rows_[static_cast<std::size_t>(walk.row)];
-    int column = walk.column_step > 0 ? walk.first_column : walk.last_column;
+    const int start_column = walk.column_step > 0 ? walk.first_column : walk.last_column;
+    int column = start_column;
+    // The row's first hit when the scan below finds it; the boxes before it in its cell meet nothing.
+    std::uint32_t hit = no_hit;
+    const bool row_above_walked = previous_row_walked;
+    const int above_first = previous_first_column;
+    const int above_last = previous_last_column;
+    previous_row_walked = true;
+    previous_first_column = walk.first_column;
+    previous_last_column = walk.last_column;
     if (!first) {
       std::uint64_t row_cells = 0;
       std::uint64_t row_tested = 0;
-      if (!row_has_hit(walk, meets, row_cells, row_tested)) {
+      hit = row_hit(walk, meets, row_cells, row_tested);
+      if (hit == no_hit) {
         cells += row_cells;
         tested += row_tested;
         return false;
@@ -138,23 +169,22 @@ std::optional<Contact> StaticObstacleIndex::first_contact(const Segment& s, Coll
     // unvisited can enter before the best box so far.
     for (; column >= walk.first_column && column <= walk.last_column; column += walk.column_step) {
       const auto c = static_cast<std::size_t>(column);
-      const std::uint32_t begin = row.column_starts[c];
       const std::uint32_t end = row.column_starts[c + 1];
       ++cells;
-      tested += end - begin;
-      // First the least bound on the entry of the boxes met here, then the exact
-      // parameter only of the boxes that may enter before it.
-      for (std::uint32_t i = begin; !(first && first->parameter == 0) && i < end; ++i) {
-        const Box& box = row.entries[i].box;
-        if (entry_bounds.cannot_come_first(box) || !meets(box)) continue;
-        const double bound = entry_bounds.at_most(box);
-        entry_bounds.exclude_after(bound);
-        if (bound <= 0x1p-999) break;  // no lower bound to find: within rounding of 0
-      }
-      for (std::uint32_t i = begin; i < end; ++i) {
+      tested += end - row.column_starts[c];
+      // In the cell of a row's first hit, the boxes before the hit meet nothing.
+      const std::uint32_t known_free_before = hit == no_hit ? 0 : hit;
+      hit = no_hit;
+      const std::uint8_t decided_bits =
+          (column != start_column ? from_previous_column_bit : 0) |
+          (row_above_walked && above_first <= column && column <= above_last ? from_previous_row_bit : 0);
+      // In the order of the boxes' near sides: past the first that starts too far on, none can come first.
+      const std::uint32_t* order = going_down ? row.by_min_y.data() : row.by_max_y_falling.data();
+      for (std::uint32_t j = row.column_starts[c]; j < end; ++j) {
+        const std::uint32_t i = order[j];
+        if (i < known_free_before || (row.reaches[i] & decided_bits)) continue;
         const IndexedBox& candidate = row.entries[i];
-        // Nothing enters before 0 (a motion starting in boxes): only a lesser id can win.
-        if (first && first->parameter == 0 && candidate.id >= first->obstacle) continue;
+        if (entry_bounds.later_on_y(candidate.box)) break;
         if (entry_bounds.cannot_come_first(candidate.box) || !meets(candidate.box)) continue;
         const double t = entry_parameter(s, candidate.box);
         keep_first(first, {candidate.id, t, point_at(s, t)});

@@ -54,15 +54,25 @@ class StaticObstacleIndex {
   // The boxes filed in one row's cells: `entries` cell by cell from the least column, and
   // within a cell in the order inserted; a cell's boxes start at `column_starts[column]`
   // and end where the next cell's start, so any run of a row's cells is one array run.
+  // `reaches[i]` tells which neighbouring cells also hold `entries[i]`'s box, so a walk
+  // can skip a box it has already decided in the cell it came from.
   struct Row {
     std::vector<IndexedBox> entries;
+    std::vector<std::uint8_t> reaches;         // Reach bits, one an entry
     std::vector<std::uint32_t> column_starts;  // one a column, and the end
+    // Each cell's entries again, as indices into `entries` laid out as `entries` is: by
+    // least y rising and by greatest y falling, so a search for the first box met going
+    // down (or up) a cell can stop at the first box that starts too far on.
+    std::vector<std::uint32_t> by_min_y, by_max_y_falling;
   };
+  enum Reach : std::uint8_t { lesser_column = 1, greater_column = 2, lesser_row = 4, greater_row = 8 };
 
   // Offers the row's boxes to `meets(const Box&)` in the order walk() visits them, until
   // one meets the segment; adds the cells and boxes walk() would have visited up to it.
+  // Returns the index in the row's entries of the box met, or no_hit.
+  static constexpr std::uint32_t no_hit = UINT32_MAX;
   template <class Meets>
-  bool row_has_hit(const RowWalk& walk, Meets&& meets, std::uint64_t& cells, std::uint64_t& tested) const;
+  std::uint32_t row_hit(const RowWalk& walk, Meets&& meets, std::uint64_t& cells, std::uint64_t& tested) const;
 
   UniformGrid grid_;
   std::vector<IndexedBox> boxes_;
@@ -86,8 +96,8 @@ bool StaticObstacleIndex::walk_candidates(const Segment& s, Visitor&& visit, Cel
 }
 
 template <class Meets>
-bool StaticObstacleIndex::row_has_hit(const RowWalk& walk, Meets&& meets, std::uint64_t& cells,
-                                      std::uint64_t& tested) const {
+std::uint32_t StaticObstacleIndex::row_hit(const RowWalk& walk, Meets&& meets, std::uint64_t& cells,
+                                           std::uint64_t& tested) const {
   const Row& row = rows_[static_cast<std::size_t>(walk.row)];
   const IndexedBox* entries = row.entries.data();
   const std::uint32_t* starts = row.column_starts.data();
@@ -103,7 +113,7 @@ bool StaticObstacleIndex::row_has_hit(const RowWalk& walk, Meets&& meets, std::u
       while (starts[column + 1] <= i) ++column;
       cells += column - first + 1;
       tested += i - begin + 1;
-      return true;
+      return i;
     }
   } else {
     for (std::size_t column = last + 1; column-- > first;) {
@@ -111,13 +121,13 @@ bool StaticObstacleIndex::row_has_hit(const RowWalk& walk, Meets&& meets, std::u
         if (!meets(entries[i].box)) continue;
         cells += last - column + 1;
         tested += (end - starts[column + 1]) + (i - starts[column] + 1);
-        return true;
+        return i;
       }
     }
   }
   cells += last - first + 1;
   tested += end - begin;
-  return false;
+  return no_hit;
 }
 
 }  // namespace replan::geometry

@@ -27,8 +27,7 @@ struct RowWalk {
   int row;
   int first_column, last_column;
   int column_step;
-  // A lower bound on the entry parameter of every point of the segment in a later row.
-  double later_rows_bound;
+  bool last_row;  // the last row walked
 };
 
 class UniformGrid {
@@ -75,11 +74,14 @@ class UniformGrid {
   // The bound walk() gives cell_done after `column` of `row`: none of the segment's points
   // in a cell walked later enters sooner.
   double bound_after(const Segment& s, const RowWalk& row, int column) const {
+    constexpr double no_bound = std::numeric_limits<double>::infinity();
+    // Computed here, not per row walked: only a caller that may stop early pays for it.
+    const double later_rows_bound =
+        row.last_row ? no_bound : beyond_middle(row.row, domain_.min.y, s.source.y, s.target.y - s.source.y);
     const int final_column = row.column_step > 0 ? row.last_column : row.first_column;
-    const double later_columns_bound = column == final_column
-                                           ? std::numeric_limits<double>::infinity()
-                                           : beyond_middle(column, domain_.min.x, s.source.x, s.target.x - s.source.x);
-    return std::min(row.later_rows_bound, later_columns_bound);
+    const double later_columns_bound =
+        column == final_column ? no_bound : beyond_middle(column, domain_.min.x, s.source.x, s.target.x - s.source.x);
+    return std::min(later_rows_bound, later_columns_bound);
   }
 
   int columns() const { return columns_; }
@@ -123,11 +125,10 @@ bool UniformGrid::walk(const Segment& s, VisitCell&& visit_cell, CellDone&& cell
 
 template <class VisitRow>
 bool UniformGrid::walk_rows(const Segment& s, VisitRow&& visit_row) const {
-  constexpr double no_bound = std::numeric_limits<double>::infinity();
   const CellRange range = cells_of(bounding_box(s));
   // A segment inside one cell (common for short motions) needs no row arithmetic.
   if (range.first_row == range.last_row && range.first_column == range.last_column) {
-    return visit_row(RowWalk{range.first_row, range.first_column, range.first_column, 1, no_bound});
+    return visit_row(RowWalk{range.first_row, range.first_column, range.first_column, 1, true});
   }
   const Box extent = bounding_box(s);
   const double dx = s.target.x - s.source.x;
@@ -152,8 +153,7 @@ bool UniformGrid::walk_rows(const Segment& s, VisitRow&& visit_row) const {
       }
     }
     const bool last_row_walked = row == (row_step > 0 ? range.last_row : range.first_row);
-    const double later_rows_bound = last_row_walked ? no_bound : beyond_middle(row, domain_.min.y, s.source.y, dy);
-    if (visit_row(RowWalk{row, row_first_column, row_last_column, column_step, later_rows_bound})) return true;
+    if (visit_row(RowWalk{row, row_first_column, row_last_column, column_step, last_row_walked})) return true;
   }
   return false;
 }
