@@ -9,7 +9,9 @@ namespace replan::planners {
 
 RrtTree::RrtTree(geometry::Point root, geometry::NearestNeighborsKind kind, geometry::LookupCounter& lookups,
                  SubtreeExtents extents)
-    : keeps_extents_(extents == SubtreeExtents::kept), index_(geometry::make_nearest_neighbors(kind, lookups)) {
+    : keeps_extents_(extents == SubtreeExtents::kept),
+      index_kind_(kind),
+      index_(geometry::make_nearest_neighbors(kind, lookups)) {
   add(root, no_parent);
 }
 
@@ -27,8 +29,12 @@ void RrtTree::restart(geometry::Point root, geometry::NearestNeighborsKind kind,
   extents_.clear();
   extended_bound_ = 0;
   root_ = 0;
-  // A new index: an emptied one may keep a layout that a new one would not have.
-  index_ = geometry::make_nearest_neighbors(kind, index_->counter());
+  if (kind == index_kind_) {
+    index_->clear();
+  } else {
+    index_ = geometry::make_nearest_neighbors(kind, index_->counter());
+    index_kind_ = kind;
+  }
   indexed_bound_ = 0;
   add(root, no_parent);
 }

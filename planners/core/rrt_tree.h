@@ -83,6 +83,8 @@ class RrtTree {
 
   // Empties the tree down to a new root, as if newly built, keeping only the capacity of
   // its storage: a tree recycled so spares the allocations and page faults of a new one.
+  // An index of the same kind is emptied rather than replaced, as every kind's clear()
+  // leaves it laid out as a new one would be.
   void restart(geometry::Point root, geometry::NearestNeighborsKind kind, SubtreeExtents extents);
   std::size_t add(geometry::Point point, std::size_t parent);
   // Makes room for `count` more nodes, so that adding them does not reallocate.
@@ -164,6 +166,7 @@ class RrtTree {
   mutable std::vector<geometry::Box> extents_;
   mutable std::size_t extended_bound_ = 0;
   std::size_t root_ = 0;
+  geometry::NearestNeighborsKind index_kind_;
   std::unique_ptr<geometry::NearestNeighbors> index_;
   // Nodes below this id are in the index if live; the others wait for the next query.
   // Mutable as the index is a cache of the nodes, filled by const queries.

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <random>
+#include <utility>
 #include <vector>
 
 using namespace replan::geometry;
@@ -219,29 +220,42 @@ TEST_CASE("subtree extents hold every edge of their subtrees through growth, cut
 
 // A restarted tree must behave as a new one, down to the work its index does, whatever
 // it held before: the same answers and the same points visited for the same requests.
+// With the same kind of index the old one is emptied and reused, so each kind's emptied
+// index must work as a new one; with another kind the index is replaced.
 TEST_CASE("a restarted tree answers and works as a new one", "[tree]") {
-  LookupCounter used_lookups;
-  RrtTree used({5, 5}, NearestNeighborsKind::bucket_grid, used_lookups);
-  for (int i = 1; i < 500; ++i) used.add({i * 0.37, i * 0.11}, static_cast<std::size_t>(i - 1));
-  used.remove_subtree(250);
-  CHECK(used.nearest({3, 3}) < 250);
-  used.restart({0, 0}, NearestNeighborsKind::logarithmic, replan::planners::SubtreeExtents::kept);
-  LookupCounter new_lookups;
-  RrtTree fresh({0, 0}, NearestNeighborsKind::logarithmic, new_lookups, replan::planners::SubtreeExtents::kept);
-  const std::uint64_t visited_before = used_lookups.points_visited;
-  std::mt19937_64 random(3);
-  std::uniform_real_distribution<double> coordinate(-50, 50);
-  for (int i = 0; i < 400; ++i) {
-    const Point at{coordinate(random), coordinate(random)};
-    const std::size_t near = fresh.nearest(at);
-    REQUIRE(used.nearest(at) == near);
-    REQUIRE(used.add(at, near) == fresh.add(at, near));
-    if (i % 50 == 49) {
-      fresh.remove_subtree(fresh.id_bound() - 10);
-      used.remove_subtree(used.id_bound() - 10);
+  const std::vector<std::pair<NearestNeighborsKind, NearestNeighborsKind>> restarts{
+      {NearestNeighborsKind::bucket_grid, NearestNeighborsKind::logarithmic},
+      {NearestNeighborsKind::logarithmic, NearestNeighborsKind::logarithmic},
+      {NearestNeighborsKind::brute_force, NearestNeighborsKind::brute_force},
+      {NearestNeighborsKind::bucket_grid, NearestNeighborsKind::bucket_grid},
+      {NearestNeighborsKind::kd_tree, NearestNeighborsKind::kd_tree}};
+  for (const auto& [before, after] : restarts) {
+    INFO("from " << to_string(before) << " to " << to_string(after));
+    LookupCounter used_lookups;
+    RrtTree used({5, 5}, before, used_lookups);
+    for (int i = 1; i < 500; ++i) used.add({i * 0.37, i * 0.11}, static_cast<std::size_t>(i - 1));
+    CHECK(used.nearest({3, 3}) < 250);
+    // Removed after indexing, so a logarithmic index is left with tombstones in its trees.
+    used.remove_subtree(250);
+    CHECK(used.nearest({100, 100}) == 249);
+    used.restart({0, 0}, after, replan::planners::SubtreeExtents::kept);
+    LookupCounter new_lookups;
+    RrtTree fresh({0, 0}, after, new_lookups, replan::planners::SubtreeExtents::kept);
+    const std::uint64_t visited_before = used_lookups.points_visited;
+    std::mt19937_64 random(3);
+    std::uniform_real_distribution<double> coordinate(-50, 50);
+    for (int i = 0; i < 400; ++i) {
+      const Point at{coordinate(random), coordinate(random)};
+      const std::size_t near = fresh.nearest(at);
+      REQUIRE(used.nearest(at) == near);
+      REQUIRE(used.add(at, near) == fresh.add(at, near));
+      if (i % 50 == 49) {
+        fresh.remove_subtree(fresh.id_bound() - 10);
+        used.remove_subtree(used.id_bound() - 10);
+      }
     }
+    CHECK(used.size() == fresh.size());
+    CHECK(used.subtree_extent(used.root()) == fresh.subtree_extent(fresh.root()));
+    CHECK(used_lookups.points_visited - visited_before == new_lookups.points_visited);
   }
-  CHECK(used.size() == fresh.size());
-  CHECK(used.subtree_extent(used.root()) == fresh.subtree_extent(fresh.root()));
-  CHECK(used_lookups.points_visited - visited_before == new_lookups.points_visited);
 }
