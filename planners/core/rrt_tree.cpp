@@ -57,6 +57,46 @@ std::size_t RrtTree::add(geometry::Point point, std::size_t parent) {
   return node;
 }
 
+// The same breadth-first walk as subtree(), copying as it goes: a node's children are
+// consecutive in it, so each gets its siblings' ids at once and its parent's list of
+// children is extended once, rather than once per child.
+std::vector<GraftedNode> RrtTree::graft(std::size_t attach, const RrtTree& source, std::size_t source_node) {
+  if (&source == this) throw std::invalid_argument("RrtTree::graft: a tree cannot graft from itself");
+  if (!contains(attach)) throw std::invalid_argument("RrtTree::graft: the attachment is not in the tree");
+  if (!source.contains(source_node)) throw std::invalid_argument("RrtTree::graft: the node is not in the source");
+  std::vector<GraftedNode> grafted{{source_node, attach}};
+  if (source_node == source.root()) {
+    grafted.reserve(source.size());
+    reserve(source.size() - 1);
+  }
+  for (std::size_t next = 0; next < grafted.size(); ++next) {
+    const std::size_t parent = grafted[next].target;
+    const geometry::Point parent_point = points_[parent];
+    const std::size_t first_child = points_.size();
+    for (std::size_t child = source.links_[grafted[next].source].first_child; child != no_parent;) {
+      const std::size_t node = points_.size();
+      const std::size_t next_sibling = source.links_[child].next_sibling;
+      const geometry::Point point = source.points_[child];
+      points_.push_back(point);
+      parents_.push_back(parent);
+      links_.push_back({no_parent, no_parent, next_sibling == no_parent ? no_parent : node + 1,
+                        node == first_child ? links_[parent].last_child : node - 1});
+      alive_.push_back(true);
+      keys_.push_back(next_key_++);
+      if (keeps_extents_) extents_.push_back(geometry::bounding_box(geometry::Segment{parent_point, point}));
+      grafted.push_back({child, node});
+      child = next_sibling;
+    }
+    if (points_.size() == first_child) continue;
+    Links& parent_links = links_[parent];
+    (parent_links.last_child == no_parent ? parent_links.first_child : links_[parent_links.last_child].next_sibling) =
+        first_child;
+    parent_links.last_child = points_.size() - 1;
+  }
+  live_count_ += grafted.size() - 1;
+  return grafted;
+}
+
 namespace {
 
 geometry::Box joined(const geometry::Box& box, geometry::Point point) {

@@ -36,6 +36,12 @@ namespace replan::planners {
 
 enum class SubtreeExtents { not_kept, kept };
 
+// A node copied from one tree into another: its id in each.
+struct GraftedNode {
+  std::size_t source;
+  std::size_t target;
+};
+
 class RrtTree {
   struct Links;
 
@@ -87,6 +93,12 @@ class RrtTree {
   // leaves it laid out as a new one would be.
   void restart(geometry::Point root, geometry::NearestNeighborsKind kind, SubtreeExtents extents);
   std::size_t add(geometry::Point point, std::size_t parent);
+  // Copies the descendants of `source_node` of `source`, another tree, below `attach`, a
+  // node standing for `source_node` (at its point), with their edges: the same nodes, ids,
+  // links and boxes as adding them one by one breadth first, children in order, would
+  // give, in one pass. Returns the copied nodes with their ids in this tree, parents
+  // before children, `source_node` first (as `attach`).
+  std::vector<GraftedNode> graft(std::size_t attach, const RrtTree& source, std::size_t source_node);
   // Makes room for `count` more nodes, so that adding them does not reallocate.
   void reserve(std::size_t count);
   // Removes `node` and its descendants; returns them, `node` first. The root can be

@@ -4,23 +4,6 @@
 
 namespace replan::planners {
 
-std::vector<GraftedNode> graft_subtree(RrtTree& target, std::size_t attach, const RrtTree& source,
-                                       std::size_t source_node) {
-  // Breadth first, the list itself the queue: each parent is copied before its children.
-  std::vector<GraftedNode> grafted{{source_node, attach}};
-  if (source_node == source.root()) {
-    grafted.reserve(source.size());
-    target.reserve(source.size() - 1);
-  }
-  for (std::size_t next = 0; next < grafted.size(); ++next) {
-    const GraftedNode parent = grafted[next];
-    for (const std::size_t child : source.children(parent.source)) {
-      grafted.push_back({child, target.add(source.point(child), parent.target)});
-    }
-  }
-  return grafted;
-}
-
 Forest::Forest(std::size_t capacity, std::size_t min_tree_size, geometry::LookupCounter& lookups)
     : capacity_(capacity), min_tree_size_(min_tree_size), lookups_(&lookups) {}
 
@@ -46,7 +29,7 @@ void Forest::save(const RrtTree& tree, std::size_t node) {
   // forest's trees are never searched, so the index cheapest to fill holds them.
   if (capacity_ > 0 && has_at_least(tree, node, min_tree_size_)) {
     RrtTree copy = new_tree(tree.point(node), geometry::NearestNeighborsKind::brute_force, tree.subtree_extents());
-    graft_subtree(copy, copy.root(), tree, node);
+    copy.graft(copy.root(), tree, node);
     add(std::move(copy));
   }
 }

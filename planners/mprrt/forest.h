@@ -3,9 +3,8 @@
 // instead of growing them again. Bounded as in thesis §4.2: a piece under a minimum size
 // is cheaper to regrow than to keep checking, and a full forest drops its oldest tree.
 //
-// Also the move between the forest and the search trees that RrtTree lacks: grafting a
-// subtree onto another tree. And as the forest and the search trees keep cutting trees
-// into new ones and dropping them, the forest keeps a few dropped trees for their storage.
+// As the forest and the search trees keep cutting trees into new ones and dropping them,
+// the forest keeps a few dropped trees for their storage.
 #pragma once
 
 #include <cstddef>
@@ -16,17 +15,6 @@
 #include "planners/core/rrt_tree.h"
 
 namespace replan::planners {
-
-struct GraftedNode {
-  std::size_t source;
-  std::size_t target;
-};
-
-// Copies the descendants of `source_node` into `target` below `attach`, a node of `target`
-// standing for `source_node` (at its point), with their edges. Returns the subtree's nodes
-// with their ids in `target`, parents before children, `source_node` first (as `attach`).
-std::vector<GraftedNode> graft_subtree(RrtTree& target, std::size_t attach, const RrtTree& source,
-                                       std::size_t source_node);
 
 class Forest {
  public:

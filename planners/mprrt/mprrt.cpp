@@ -149,7 +149,7 @@ void MpRrt::prune(const PlanningContext& context, std::size_t new_edge_child) {
       return;
     }
     RrtTree piece = new_goal_tree(start_tree_->point(head));
-    const std::vector<GraftedNode> grafted = graft_subtree(piece, piece.root(), *start_tree_, head);
+    const std::vector<GraftedNode> grafted = piece.graft(piece.root(), *start_tree_, head);
     piece.reroot(grafted_id(grafted, *goal_node_));
     goal_tree_ = std::move(piece);
     goal_node_.reset();
@@ -176,9 +176,9 @@ bool MpRrt::iterate(const PlanningContext& context) {
   if (forest_tree && (start_reached || goal_reached)) {
     RrtTree saved = forest_.take(*forest_tree);
     if (start_reached) {
-      graft_subtree(*start_tree_, from_start.node, saved, saved.root());
+      start_tree_->graft(from_start.node, saved, saved.root());
     } else {
-      graft_subtree(*goal_tree_, from_goal.node, saved, saved.root());
+      goal_tree_->graft(from_goal.node, saved, saved.root());
     }
     forest_.recycle(std::move(saved));
   }
@@ -189,7 +189,7 @@ bool MpRrt::iterate(const PlanningContext& context) {
 void MpRrt::merge(std::size_t start_node, std::size_t goal_tree_node) {
   const std::size_t goal = goal_tree_->root();
   goal_tree_->reroot(goal_tree_node);
-  goal_node_ = grafted_id(graft_subtree(*start_tree_, start_node, *goal_tree_, goal_tree_node), goal);
+  goal_node_ = grafted_id(start_tree_->graft(start_node, *goal_tree_, goal_tree_node), goal);
   merged_goal_tree_ = std::move(goal_tree_);
   goal_tree_.reset();
 }

@@ -130,7 +130,7 @@ TEST_CASE("grafting copies a subtree below a node with its edges", "[mprrt]") {
   const RrtTree source = chain(4, lookups);
   RrtTree target({10, 10}, NearestNeighborsKind::logarithmic, lookups);
   const std::size_t attach = target.add({1, 0}, target.root());
-  const std::vector<GraftedNode> grafted = graft_subtree(target, attach, source, 1);
+  const std::vector<GraftedNode> grafted = target.graft(attach, source, 1);
   CHECK(target.size() == 4);
   REQUIRE(grafted.size() == 3);
   CHECK(grafted[0].source == 1);

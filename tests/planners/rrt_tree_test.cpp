@@ -6,6 +6,7 @@
 #include <vector>
 
 using namespace replan::geometry;
+using replan::planners::GraftedNode;
 using replan::planners::RrtTree;
 
 namespace {
@@ -258,4 +259,116 @@ TEST_CASE("a restarted tree answers and works as a new one", "[tree]") {
     CHECK(used.subtree_extent(used.root()) == fresh.subtree_extent(fresh.root()));
     CHECK(used_lookups.points_visited - visited_before == new_lookups.points_visited);
   }
+}
+
+namespace {
+
+// Grafting as add() one node at a time does it, breadth first, children in order.
+std::vector<GraftedNode> graft_node_by_node(RrtTree& target, std::size_t attach, const RrtTree& source,
+                                            std::size_t source_node) {
+  std::vector<GraftedNode> grafted{{source_node, attach}};
+  for (std::size_t next = 0; next < grafted.size(); ++next) {
+    for (const std::size_t child : source.children(grafted[next].source)) {
+      grafted.push_back({child, target.add(source.point(child), grafted[next].target)});
+    }
+  }
+  return grafted;
+}
+
+}  // namespace
+
+// A bulk graft must leave the tree exactly as adding the nodes one by one would: the same
+// nodes, parents, children in order, boxes, and index answers and work (which depend on
+// the keys and the order the nodes reach the index). Sources are cut, re-rooted and
+// compacted so that their ids have gaps and their children come out of id order.
+TEST_CASE("grafting a subtree in bulk matches grafting it node by node", "[tree]") {
+  using replan::planners::SubtreeExtents;
+  for (const auto kind : {NearestNeighborsKind::logarithmic, NearestNeighborsKind::brute_force,
+                          NearestNeighborsKind::bucket_grid, NearestNeighborsKind::kd_tree}) {
+    for (const auto extents : {SubtreeExtents::kept, SubtreeExtents::not_kept}) {
+      INFO("index " << to_string(kind) << (extents == SubtreeExtents::kept ? ", boxes kept" : ""));
+      std::mt19937_64 random(17);
+      std::uniform_int_distribution<int> coordinate(0, 40);
+      const auto some_point = [&] { return Point{coordinate(random) * 0.5, coordinate(random) * 0.5}; };
+      const auto some_node = [&random](const RrtTree& tree) {
+        for (;;) {
+          const std::size_t node = random() % tree.id_bound();
+          if (tree.contains(node)) return node;
+        }
+      };
+      LookupCounter bulk_lookups;
+      LookupCounter single_lookups;
+      LookupCounter source_lookups;
+      RrtTree bulk({0, 0}, kind, bulk_lookups, extents);
+      RrtTree single({0, 0}, kind, single_lookups, extents);
+      std::size_t grafted_nodes = 0;
+      for (int round = 0; round < 40; ++round) {
+        RrtTree source(some_point(), NearestNeighborsKind::brute_force, source_lookups, extents);
+        const int source_size = round % 4 == 0 ? 300 : 1 + static_cast<int>(random() % 70);
+        for (int i = 1; i < source_size; ++i) source.add(some_point(), some_node(source));
+        if (round % 2 == 0 && source.size() > 3) {
+          const std::size_t cut = some_node(source);
+          if (cut != source.root()) source.remove_subtree(cut);
+        }
+        if (round % 3 == 0) source.reroot(some_node(source));
+        if (round % 5 == 0) source.compact();
+        const std::size_t from = round % 2 == 0 ? source.root() : some_node(source);
+        // Both trees hold the same nodes under the same ids, so one pick serves both.
+        const std::size_t attach = some_node(bulk);
+        const std::vector<GraftedNode> expected = graft_node_by_node(single, attach, source, from);
+        const std::vector<GraftedNode> grafted = bulk.graft(attach, source, from);
+        REQUIRE(grafted.size() == expected.size());
+        for (std::size_t i = 0; i < grafted.size(); ++i) {
+          REQUIRE(grafted[i].source == expected[i].source);
+          REQUIRE(grafted[i].target == expected[i].target);
+        }
+        grafted_nodes += grafted.size() - 1;
+        if (round % 6 == 5) {
+          const std::size_t cut = some_node(bulk);
+          if (cut != bulk.root()) {
+            REQUIRE(bulk.remove_subtree(cut) == single.remove_subtree(cut));
+          }
+        }
+        if (round % 7 == 6) {
+          const std::size_t new_root = some_node(bulk);
+          bulk.reroot(new_root);
+          single.reroot(new_root);
+        }
+        if (round % 8 == 7) REQUIRE(bulk.compact() == single.compact());
+        REQUIRE(bulk.id_bound() == single.id_bound());
+        REQUIRE(bulk.size() == single.size());
+        REQUIRE(bulk.root() == single.root());
+        for (std::size_t node = 0; node < bulk.id_bound(); ++node) {
+          REQUIRE(bulk.contains(node) == single.contains(node));
+          if (!bulk.contains(node)) continue;
+          REQUIRE(bulk.point(node) == single.point(node));
+          REQUIRE(bulk.parent(node) == single.parent(node));
+          const RrtTree::Children bulk_children = bulk.children(node);
+          const RrtTree::Children single_children = single.children(node);
+          REQUIRE(std::vector<std::size_t>(bulk_children.begin(), bulk_children.end()) ==
+                  std::vector<std::size_t>(single_children.begin(), single_children.end()));
+          if (extents == SubtreeExtents::kept) REQUIRE(bulk.subtree_extent(node) == single.subtree_extent(node));
+        }
+        for (int query = 0; query < 10; ++query) {
+          const Point at = some_point();
+          REQUIRE(bulk.nearest(at) == single.nearest(at));
+          REQUIRE(bulk.within(at, 1.5) == single.within(at, 1.5));
+        }
+        REQUIRE(bulk_lookups.points_visited == single_lookups.points_visited);
+      }
+      CHECK(grafted_nodes > 1000);
+    }
+  }
+}
+
+TEST_CASE("grafting refuses nodes outside its trees and a tree grafting from itself", "[tree]") {
+  LookupCounter lookups;
+  RrtTree tree = small_tree(lookups);
+  RrtTree other = small_tree(lookups);
+  other.remove_subtree(2);
+  CHECK_THROWS_AS(tree.graft(0, tree, 1), std::invalid_argument);
+  CHECK_THROWS_AS(tree.graft(0, other, 2), std::invalid_argument);
+  CHECK_THROWS_AS(other.graft(5, tree, 1), std::invalid_argument);
+  CHECK(tree.size() == 6);
+  CHECK(other.size() == 4);
 }
