@@ -9,7 +9,9 @@ namespace replan::planners {
 
 RrtTree::RrtTree(geometry::Point root, geometry::NearestNeighborsKind kind, geometry::LookupCounter& lookups,
                  SubtreeExtents extents)
-    : keeps_extents_(extents == SubtreeExtents::kept), index_(geometry::make_nearest_neighbors(kind, lookups)) {
+    : keeps_extents_(extents == SubtreeExtents::kept),
+      index_kind_(kind),
+      index_(geometry::make_nearest_neighbors(kind, lookups)) {
   add(root, no_parent);
 }
 
@@ -27,8 +29,12 @@ void RrtTree::restart(geometry::Point root, geometry::NearestNeighborsKind kind,
   extents_.clear();
   extended_bound_ = 0;
   root_ = 0;
-  // A new index: an emptied one may keep a layout that a new one would not have.
-  index_ = geometry::make_nearest_neighbors(kind, index_->counter());
+  if (kind == index_kind_) {
+    index_->clear();
+  } else {
+    index_ = geometry::make_nearest_neighbors(kind, index_->counter());
+    index_kind_ = kind;
+  }
   indexed_bound_ = 0;
   add(root, no_parent);
 }
@@ -49,6 +55,57 @@ std::size_t RrtTree::add(geometry::Point point, std::size_t parent) {
                                            : geometry::bounding_box(geometry::Segment{points_[parent], point}));
   }
   return node;
+}
+
+// The same breadth-first walk as subtree(), which lists each node's children as a run;
+// then the copies are written in one pass over storage sized once, each run of children
+// linked as consecutive ids and spliced into its parent's list once.
+std::vector<GraftedNode> RrtTree::graft(std::size_t attach, const RrtTree& source, std::size_t source_node) {
+  if (&source == this) throw std::invalid_argument("RrtTree::graft: a tree cannot graft from itself");
+  if (!contains(attach)) throw std::invalid_argument("RrtTree::graft: the attachment is not in the tree");
+  if (!source.contains(source_node)) throw std::invalid_argument("RrtTree::graft: the node is not in the source");
+  const std::size_t first = points_.size();
+  std::vector<GraftedNode> grafted{{source_node, attach}};
+  std::vector<std::size_t> parent_of{no_parent};  // by position in `grafted`
+  if (source_node == source.root()) {
+    grafted.reserve(source.size());
+    parent_of.reserve(source.size());
+  }
+  for (std::size_t next = 0; next < grafted.size(); ++next) {
+    for (std::size_t child = source.links_[grafted[next].source].first_child; child != no_parent;
+         child = source.links_[child].next_sibling) {
+      grafted.push_back({child, first + grafted.size() - 1});
+      parent_of.push_back(grafted[next].target);
+    }
+  }
+  const std::size_t count = grafted.size() - 1;
+  reserve(count);
+  points_.resize(first + count);
+  parents_.resize(first + count);
+  links_.resize(first + count);
+  alive_.resize(first + count, true);
+  keys_.resize(first + count);
+  if (keeps_extents_) extents_.resize(first + count);
+  for (std::size_t position = 1; position <= count; ++position) {
+    const std::size_t node = grafted[position].target;
+    const std::size_t parent = parent_of[position];
+    const bool first_sibling = parent_of[position - 1] != parent;
+    const bool last_sibling = position == count || parent_of[position + 1] != parent;
+    points_[node] = source.points_[grafted[position].source];
+    parents_[node] = parent;
+    keys_[node] = next_key_++;
+    Links& parent_links = links_[parent];
+    links_[node] = {no_parent, no_parent, last_sibling ? no_parent : node + 1,
+                    first_sibling ? parent_links.last_child : node - 1};
+    if (first_sibling) {
+      (parent_links.last_child == no_parent ? parent_links.first_child : links_[parent_links.last_child].next_sibling) =
+          node;
+    }
+    if (last_sibling) parent_links.last_child = node;
+    if (keeps_extents_) extents_[node] = geometry::bounding_box(geometry::Segment{points_[parent], points_[node]});
+  }
+  live_count_ += count;
+  return grafted;
 }
 
 namespace {

@@ -36,6 +36,12 @@ namespace replan::planners {
 
 enum class SubtreeExtents { not_kept, kept };
 
+// A node copied from one tree into another: its id in each.
+struct GraftedNode {
+  std::size_t source;
+  std::size_t target;
+};
+
 class RrtTree {
   struct Links;
 
@@ -83,8 +89,16 @@ class RrtTree {
 
   // Empties the tree down to a new root, as if newly built, keeping only the capacity of
   // its storage: a tree recycled so spares the allocations and page faults of a new one.
+  // An index of the same kind is emptied rather than replaced, as every kind's clear()
+  // leaves it laid out as a new one would be.
   void restart(geometry::Point root, geometry::NearestNeighborsKind kind, SubtreeExtents extents);
   std::size_t add(geometry::Point point, std::size_t parent);
+  // Copies the descendants of `source_node` of `source`, another tree, below `attach`, a
+  // node standing for `source_node` (at its point), with their edges: the same nodes, ids,
+  // links and boxes as adding them one by one breadth first, children in order, would
+  // give, with the storage grown once. Returns the copied nodes with their ids in this tree, parents
+  // before children, `source_node` first (as `attach`).
+  std::vector<GraftedNode> graft(std::size_t attach, const RrtTree& source, std::size_t source_node);
   // Makes room for `count` more nodes, so that adding them does not reallocate.
   void reserve(std::size_t count);
   // Removes `node` and its descendants; returns them, `node` first. The root can be
@@ -164,6 +178,7 @@ class RrtTree {
   mutable std::vector<geometry::Box> extents_;
   mutable std::size_t extended_bound_ = 0;
   std::size_t root_ = 0;
+  geometry::NearestNeighborsKind index_kind_;
   std::unique_ptr<geometry::NearestNeighbors> index_;
   // Nodes below this id are in the index if live; the others wait for the next query.
   // Mutable as the index is a cache of the nodes, filled by const queries.
