@@ -28,6 +28,7 @@
 #include "experiments/runner/experiment.h"
 #include "experiments/runner/experiment_manifest.h"
 #include "experiments/runner/merge.h"
+#include "experiments/runner/runs_comparison.h"
 #include "geometry/base/number_text.h"
 #include "geometry/base/parse_decimal.h"
 #include "planners/catalogue/plugin_loader.h"
@@ -36,7 +37,7 @@ namespace {
 
 // The exit codes, a contract with scripts (README.md, "Exit codes").
 constexpr int exit_success = 0;
-constexpr int exit_negative_finding = 1;  // collide or verify found a collision
+constexpr int exit_negative_finding = 1;  // collide or verify found a collision, compare a difference
 constexpr int exit_bad_input = 2;         // bad usage, a bad or unreadable input, an unwritable output
 
 // Lengths above this are refused: a map scaled beyond it has no finite extent to speak of.
@@ -304,6 +305,27 @@ void add_verify(CLI::App& app, replan::experiments::VerifyOptions& options,
   });
 }
 
+struct CompareOptions {
+  std::filesystem::path before, after;
+  std::size_t rows_shown = 10;
+};
+
+void add_compare(CLI::App& app, CompareOptions& options, bool& negative_finding) {
+  CLI::App* compare = app.add_subcommand(
+      "compare",
+      "Whether two runs.csv hold the same runs, value for value, CPU seconds and peak memory aside (exit 1 if not)");
+  compare->add_option("before", options.before, "The first runs.csv")->required()->check(CLI::ExistingFile);
+  compare->add_option("after", options.after, "The second runs.csv")->required()->check(CLI::ExistingFile);
+  compare->add_option("--show", options.rows_shown, "How many differing runs to list")
+      ->check(whole_range(0, max_count));
+  compare->callback([&options, &negative_finding] {
+    const auto comparison = replan::experiments::compare_runs(replan::experiments::read_runs_file(options.before),
+                                                              replan::experiments::read_runs_file(options.after));
+    replan::experiments::write_runs_comparison(comparison, options.rows_shown, std::cout);
+    negative_finding = !comparison.identical();
+  });
+}
+
 void add_bench(CLI::App& app, replan::experiments::BenchOptions& options) {
   CLI::App* bench = app.add_subcommand(
       "bench", "The speed race: time to first solution, median over seeds, with exact re-checks and C.C., N.N.");
@@ -435,6 +457,8 @@ int main(int argc, char** argv) {
   replan::experiments::VerifyOptions verify_options;
   replan::experiments::VerifyExecutionOptions verify_execution_options;
   add_verify(app, verify_options, verify_execution_options, negative_finding);
+  CompareOptions compare_options;
+  add_compare(app, compare_options, negative_finding);
   replan::experiments::BenchOptions bench_options;
   add_bench(app, bench_options);
   replan::experiments::ConformOptions conform_options;

@@ -18,7 +18,7 @@ const std::vector<ColumnEntry>& runs_file_dictionary() {
       {"lookups", "count", "the planner's nearest-neighbour look-ups (the thesis's N.N.)"},
       {"path_length", "map units", "length of the path the robot drove"},
       {"planning_cpu_seconds", "CPU seconds (real, measured)",
-       "CPU time of the planner's thread in all its planning calls; varies from machine to machine"},
+       "CPU time of the planner's thread in all its planning calls; varies from machine to machine", true},
       {"stalled_seconds", "simulated seconds", "time the robot stood still short of the goal"},
       {"restarts", "count", "times the planner threw its search away and began afresh"},
       {"contacts", "count", "times the robot began touching an obstacle of the true world"},
@@ -28,7 +28,7 @@ const std::vector<ColumnEntry>& runs_file_dictionary() {
        "in a world without obstacles"},
       {"ticks", "count", "ticks simulated (a tick is the scenario's tick_seconds, 0.05 s by default)"},
       {"peak_rss_mib", "MiB (real, measured)",
-       "peak resident memory of the run's own process; varies from machine to machine; empty for a failed run"},
+       "peak resident memory of the run's own process; varies from machine to machine; empty for a failed run", true},
       {"status", "",
        "ok, or why the run has no measurements: `error: ` and what it threw, `crashed: ` and the signal, "
        "`timeout: ` and the limit"},

@@ -13,6 +13,8 @@ struct ColumnEntry {
   std::string name;
   std::string unit;  // "" when the column has none (names, flags, counts say so)
   std::string meaning;
+  // Measured on the machine that ran (CPU time, memory), so no two machines agree on it.
+  bool varies_by_machine = false;
 };
 
 // runs.csv, in its column order.
