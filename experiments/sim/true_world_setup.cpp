@@ -65,6 +65,14 @@ geometry::Map read_true_map(const Scenario& scenario) {
   return map;
 }
 
+// Squares of `half_size` checked among `map`'s obstacles.
+geometry::CollisionChecker build_collision_checker(const geometry::Map& map, double half_size,
+                                                   geometry::HiddenObstacles hidden) {
+  geometry::Map sized = map;
+  sized.robot_half_size = half_size;
+  return geometry::make_collision_checker(sized, hidden);
+}
+
 // The checkers a run of the scenario builds: the robot's in the true world and before it
 // senses anything, and the moving obstacles' squares' in the true world.
 void share_checkers(const Scenario& scenario) {
@@ -83,9 +91,7 @@ void share_checkers(const Scenario& scenario) {
   }
   for (const auto& [half_size, hidden] : wanted) {
     if (shared().checkers.contains({source, half_size, hidden})) continue;
-    geometry::Map sized = map;
-    sized.robot_half_size = half_size;
-    shared().checkers.emplace(std::tuple{source, half_size, hidden}, geometry::make_collision_checker(sized, hidden));
+    shared().checkers.emplace(std::tuple{source, half_size, hidden}, build_collision_checker(map, half_size, hidden));
   }
 }
 
@@ -104,9 +110,7 @@ geometry::CollisionChecker load_collision_checker(const geometry::Map& map, doub
     const auto found = shared().checkers.find({source, half_size, hidden});
     if (found != shared().checkers.end()) return found->second;
   }
-  geometry::Map sized = map;
-  sized.robot_half_size = half_size;
-  return geometry::make_collision_checker(sized, hidden);
+  return build_collision_checker(map, half_size, hidden);
 }
 
 SharedWorldFiles::SharedWorldFiles(const std::vector<const Scenario*>& scenarios) {
