@@ -14,6 +14,7 @@
 #include "experiments/cli/conform_command.h"
 #include "experiments/cli/data_paths.h"
 #include "experiments/cli/describe_command.h"
+#include "experiments/cli/huge_page_heap.h"
 #include "experiments/cli/list_planners_command.h"
 #include "experiments/cli/run_command.h"
 #include "experiments/cli/show_defaults_command.h"
@@ -425,6 +426,7 @@ std::optional<std::string> unknown_subcommand(const CLI::App& app, int argc, cha
 }  // namespace
 
 int main(int argc, char** argv) {
+  replan::experiments::restart_with_huge_page_heap(argv);
   std::ios::sync_with_stdio(false);
   CLI::App app{
       "replan: on-line path planning among moving, appearing and "

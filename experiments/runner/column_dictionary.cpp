@@ -28,7 +28,9 @@ const std::vector<ColumnEntry>& runs_file_dictionary() {
        "in a world without obstacles"},
       {"ticks", "count", "ticks simulated (a tick is the scenario's tick_seconds, 0.05 s by default)"},
       {"peak_rss_mib", "MiB (real, measured)",
-       "peak resident memory of the run's own process; varies from machine to machine; empty for a failed run", true},
+       "peak resident memory of the run's own process, its heap on 2 MiB pages where the machine allows; "
+       "varies from machine to machine; empty for a failed run",
+       true},
       {"status", "",
        "ok, or why the run has no measurements: `error: ` and what it threw, `crashed: ` and the signal, "
        "`timeout: ` and the limit"},
