@@ -4,6 +4,8 @@
 #include <array>
 #include <stdexcept>
 
+#include "geometry/nearest/block_nth_element.h"
+
 namespace replan::geometry {
 namespace {
 
@@ -49,13 +51,11 @@ void StaticKdTree::build_node(std::size_t node, std::span<Entry> entries) {
   const int axis = spread.width() >= spread.height() ? 0 : 1;
   // The search recomputes this middle from the range, so nodes need store no bounds.
   const auto middle = entries.begin() + static_cast<std::ptrdiff_t>(entries.size() / 2);
-  // One comparison per axis, so that the selection's inner loop does not test the axis.
+  // One key per axis, so that the selection's inner loop does not test the axis.
   if (axis == 0) {
-    std::nth_element(entries.begin(), middle, entries.end(),
-                     [](const Entry& a, const Entry& b) { return a.point.x < b.point.x; });
+    block_nth_element(entries.begin(), middle, entries.end(), [](const Entry& entry) { return entry.point.x; });
   } else {
-    std::nth_element(entries.begin(), middle, entries.end(),
-                     [](const Entry& a, const Entry& b) { return a.point.y < b.point.y; });
+    block_nth_element(entries.begin(), middle, entries.end(), [](const Entry& entry) { return entry.point.y; });
   }
   splits_[node] = {coordinate(middle->point, axis), axis};
   const std::size_t lower_size = entries.size() / 2;
