@@ -28,12 +28,14 @@
 namespace replan::geometry {
 namespace block_selection {
 
-// Long enough for the listing loops to pay, short enough for the offsets to fit a byte.
-inline constexpr std::ptrdiff_t block_size = 64;
-
-// libstdc++'s __unguarded_partition over [first, last) around `pivot`, with the same swaps.
-template <typename Iterator, typename Key>
-Iterator partition(Iterator first, Iterator last, double pivot, Key key) {
+// Lists and swaps, a block at a time, the pairs Hoare's partition of [first, last) around
+// `pivot` would swap, while two blocks fit apart; then leaves `first` and `last` as Hoare's
+// loop stands after a swap: `first` at the next left element to compare (or one listed
+// but not swapped), `last` one past the next right one. Every element between them still
+// holds its original value, so another pass, or Hoare's loop, can go on from there.
+template <std::ptrdiff_t block_size, typename Iterator, typename Key>
+void swap_by_blocks(Iterator& first, Iterator& last, double pivot, Key key) {
+  static_assert(block_size <= 256, "offsets are bytes");
   unsigned char left_offsets[block_size];
   unsigned char right_offsets[block_size];
   // The listed positions not yet swapped are offsets[start .. start + count).
@@ -65,10 +67,17 @@ Iterator partition(Iterator first, Iterator last, double pivot, Key key) {
     if (left_count == 0) first += block_size;
     if (right_count == 0) last -= block_size;
   }
-  // Hoare's loop as it stands after a swap: `first` at the next left element to compare
-  // (or one listed but not swapped), `last` one past the next right one.
   if (left_count != 0) first += left_offsets[left_start];
   if (right_count != 0) last -= right_offsets[right_start];
+}
+
+// libstdc++'s __unguarded_partition over [first, last) around `pivot`, with the same swaps.
+// Long blocks pay on long ranges; short ones then take most of what is left, as the
+// kd-trees' nodes are mostly short.
+template <typename Iterator, typename Key>
+Iterator partition(Iterator first, Iterator last, double pivot, Key key) {
+  swap_by_blocks<64>(first, last, pivot, key);
+  swap_by_blocks<8>(first, last, pivot, key);
   while (true) {
     while (key(*first) < pivot) ++first;
     --last;
