@@ -112,3 +112,43 @@ TEST_CASE("block_nth_element arranges every median of random lengths as std::nth
     CHECK(same_arrangement(keys, length / 2));
   }
 }
+
+// McIlroy's adversary ("A killer adversary for quicksort", 1999) decides each comparison
+// as std::nth_element runs, so as to make its pivots poor; the values it commits to are an
+// input on which introselect exhausts its 2 log2(n) partitions and falls back to heap
+// selection, which block_nth_element must reach at the same point.
+TEST_CASE("block_nth_element matches std::nth_element where introselect falls back to heap selection", "[nearest]") {
+  for (const std::size_t length : {100, 1000, 5000}) {
+    const std::size_t undecided = length;
+    std::vector<std::size_t> value(length, undecided);
+    std::size_t decided = 0;
+    std::size_t candidate = 0;
+    const auto adversary = [&](std::size_t a, std::size_t b) {
+      if (value[a] == undecided && value[b] == undecided) value[a == candidate ? a : b] = decided++;
+      if (value[a] == undecided) {
+        candidate = a;
+      } else if (value[b] == undecided) {
+        candidate = b;
+      }
+      return value[a] < value[b];
+    };
+    std::vector<std::size_t> order(length);
+    for (std::size_t i = 0; i < length; ++i) order[i] = i;
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(length / 2), order.end(), adversary);
+    for (std::size_t& v : value) {
+      if (v == undecided) v = decided++;
+    }
+    const std::vector<double> keys(value.begin(), value.end());
+    INFO("length " << length);
+    CHECK(same_arrangement(keys, length / 2));
+    // Far more comparisons than the n log2(n) of any run that partitions well.
+    std::size_t comparisons = 0;
+    std::vector<Tagged> elements = tagged(keys);
+    std::nth_element(elements.begin(), elements.begin() + static_cast<std::ptrdiff_t>(length / 2), elements.end(),
+                     [&comparisons](const Tagged& a, const Tagged& b) {
+                       ++comparisons;
+                       return a.key < b.key;
+                     });
+    CHECK(comparisons > length * static_cast<std::size_t>(std::__lg(length)));
+  }
+}
