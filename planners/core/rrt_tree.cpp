@@ -57,34 +57,54 @@ std::size_t RrtTree::add(geometry::Point point, std::size_t parent) {
   return node;
 }
 
-// The same breadth-first walk as subtree(), writing each node as the walk meets it: a
-// copy's id is its place in the walk, so the list of copies is the walk's queue, and
-// its storage is appended to, never filled twice.
+// The same breadth-first walk as subtree(), which lists each node's children as a run;
+// then the copies are written in one pass over storage sized once, each run of children
+// linked as consecutive ids and spliced into its parent's list once.
 std::vector<GraftedNode> RrtTree::graft(std::size_t attach, const RrtTree& source, std::size_t source_node) {
   if (&source == this) throw std::invalid_argument("RrtTree::graft: a tree cannot graft from itself");
   if (!contains(attach)) throw std::invalid_argument("RrtTree::graft: the attachment is not in the tree");
   if (!source.contains(source_node)) throw std::invalid_argument("RrtTree::graft: the node is not in the source");
+  const std::size_t first = points_.size();
   std::vector<GraftedNode> grafted{{source_node, attach}};
+  std::vector<std::size_t> parent_of{no_parent};  // by position in `grafted`
   if (source_node == source.root()) {
     grafted.reserve(source.size());
-    reserve(source.size() - 1);
+    parent_of.reserve(source.size());
   }
   for (std::size_t next = 0; next < grafted.size(); ++next) {
-    const std::size_t parent = grafted[next].target;
     for (std::size_t child = source.links_[grafted[next].source].first_child; child != no_parent;
          child = source.links_[child].next_sibling) {
-      const std::size_t node = points_.size();
-      grafted.push_back({child, node});
-      points_.push_back(source.points_[child]);
-      parents_.push_back(no_parent);
-      links_.emplace_back();
-      alive_.push_back(true);
-      keys_.push_back(next_key_++);
-      attach_to_parent(node, parent);
-      if (keeps_extents_) extents_.push_back(geometry::bounding_box(geometry::Segment{points_[parent], points_[node]}));
+      grafted.push_back({child, first + grafted.size() - 1});
+      parent_of.push_back(grafted[next].target);
     }
   }
-  live_count_ += grafted.size() - 1;
+  const std::size_t count = grafted.size() - 1;
+  reserve(count);
+  points_.resize(first + count);
+  parents_.resize(first + count);
+  links_.resize(first + count);
+  alive_.resize(first + count, true);
+  keys_.resize(first + count);
+  if (keeps_extents_) extents_.resize(first + count);
+  for (std::size_t position = 1; position <= count; ++position) {
+    const std::size_t node = grafted[position].target;
+    const std::size_t parent = parent_of[position];
+    const bool first_sibling = parent_of[position - 1] != parent;
+    const bool last_sibling = position == count || parent_of[position + 1] != parent;
+    points_[node] = source.points_[grafted[position].source];
+    parents_[node] = parent;
+    keys_[node] = next_key_++;
+    Links& parent_links = links_[parent];
+    links_[node] = {no_parent, no_parent, last_sibling ? no_parent : node + 1,
+                    first_sibling ? parent_links.last_child : node - 1};
+    if (first_sibling) {
+      (parent_links.last_child == no_parent ? parent_links.first_child : links_[parent_links.last_child].next_sibling) =
+          node;
+    }
+    if (last_sibling) parent_links.last_child = node;
+    if (keeps_extents_) extents_[node] = geometry::bounding_box(geometry::Segment{points_[parent], points_[node]});
+  }
+  live_count_ += count;
   return grafted;
 }
 

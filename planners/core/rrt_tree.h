@@ -96,9 +96,8 @@ class RrtTree {
   // Copies the descendants of `source_node` of `source`, another tree, below `attach`, a
   // node standing for `source_node` (at its point), with their edges: the same nodes, ids,
   // links and boxes as adding them one by one breadth first, children in order, would
-  // give, with the storage grown once when the whole source is copied. Returns the copied
-  // nodes with their ids in this tree, parents before children, `source_node` first (as
-  // `attach`).
+  // give, with the storage grown once. Returns the copied nodes with their ids in this tree, parents
+  // before children, `source_node` first (as `attach`).
   std::vector<GraftedNode> graft(std::size_t attach, const RrtTree& source, std::size_t source_node);
   // Makes room for `count` more nodes, so that adding them does not reallocate.
   void reserve(std::size_t count);
