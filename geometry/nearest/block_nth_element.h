@@ -7,12 +7,13 @@
 // three elements, which it sorts by insertion; after 2 log2(n) partitions it falls back to
 // heap selection. Hoare's partition swaps the k-th element from the left that is not below
 // the pivot with the k-th from the right that is not above it, until the two scans cross,
-// and every element is compared with the pivot at its original value. The comparisons
-// that decide a swap are coin flips the processor mispredicts about half the time, which
-// made the partition most of the kd-trees' build time. So the same swaps are found as
-// Edelkamp & Weiss's BlockQuicksort (ESA 2016) finds them: the positions to swap are
-// listed a block at a time without branches, then swapped pairwise in the same order;
-// near the crossing, where blocks would overlap, Hoare's loop resumes from the same state.
+// and every element is compared with the pivot at its original value. On points in no
+// order the comparisons that decide a swap are coin flips the processor mispredicts about
+// half the time (on a kd-tree's points, partly ordered by earlier builds, less often).
+// So the same swaps are found as Edelkamp & Weiss's BlockQuicksort (ESA 2016) finds them:
+// the positions to swap are listed a block at a time without branches, then swapped
+// pairwise in the same order; near the crossing, where blocks would overlap, Hoare's loop
+// resumes from the same state.
 // The rest of introselect is libstdc++'s own code, called by its internal names: being
 // bound to libstdc++'s arrangement, this selection is bound to libstdc++.
 #pragma once
