@@ -73,6 +73,8 @@ void Drrt::plan(const PlanningContext& context, const Budget& budget) {
   goal_tree_->edges.file_new_edges(goal_tree_->tree);
   if (robot_tree_) robot_tree_->edges.file_new_edges(robot_tree_->tree);
   publish_path();
+  compact_if_sparse(*goal_tree_);
+  if (robot_tree_) compact_if_sparse(*robot_tree_);
 }
 
 bool Drrt::may_advance() const {
@@ -84,8 +86,15 @@ void Drrt::append_tree_edges(std::vector<geometry::Segment>& out) const {
   if (robot_tree_) robot_tree_->tree.append_edges(out);
 }
 
+// A regrowth starts often (every few ticks among moving obstacles): a recycled tree spares
+// the allocations and page faults of growing a new one's storage again.
 void Drrt::start_regrowth(const PlanningContext& context) {
-  robot_tree_.emplace(context.robot, setup_, context.known.map_bounds());
+  if (!robot_tree_) robot_tree_.swap(spare_robot_tree_);
+  if (robot_tree_) {
+    robot_tree_->restart(context.robot, setup_);
+  } else {
+    robot_tree_.emplace(context.robot, setup_, context.known.map_bounds());
+  }
   sampled_robot_ = false;
   path_nodes_ = {robot_tree_->tree.root()};
 }
@@ -96,6 +105,22 @@ void Drrt::trim_changed(const PlanningContext& context) {
   for (TrimmableTree* trimmed : {&*goal_tree_, robot_tree_ ? &*robot_tree_ : nullptr}) {
     if (!trimmed) continue;
     trimmed_points_.add_plan(trimmed->edges.trim(trimmed->tree, boxes, context.known), setup_.random);
+  }
+}
+
+// Trimmed nodes keep their storage, and a goal tree that loses most of its nodes to the
+// moving obstacles would otherwise hold every node it ever had (tens of thousands for a
+// thousand live on the thesis's dynamic maps), each new one touching fresh memory.
+// Compacted once the removed outnumber the live, each node is moved a bounded number of
+// times on average. Compaction keeps the nodes' order and the index's keys, so the
+// trimming decides its candidates in the same order and the look-ups answer the same.
+void Drrt::compact_if_sparse(TrimmableTree& trimmed) {
+  RrtTree& tree = trimmed.tree;
+  if (tree.removed_count() <= tree.size()) return;
+  const std::vector<std::size_t> renumbered = tree.compact();
+  trimmed.edges.renumber(tree, renumbered);
+  if (&trimmed == &followed()) {
+    for (std::size_t& node : path_nodes_) node = renumbered[node];
   }
 }
 
@@ -157,11 +182,12 @@ void Drrt::merge(std::size_t robot_tree_node, std::size_t goal_tree_node) {
   std::vector<std::size_t> in_goal_tree(from.id_bound(), RrtTree::no_parent);
   const std::vector<std::size_t> order = from.subtree(robot_tree_node);
   in_goal_tree[robot_tree_node] = goal_tree_node;
+  into.reserve(order.size() - 1);
   for (auto node = order.begin() + 1; node != order.end(); ++node) {
     in_goal_tree[*node] = into.add(from.point(*node), in_goal_tree[from.parent(*node)]);
   }
   path_nodes_ = {in_goal_tree[robot]};
-  robot_tree_.reset();
+  spare_robot_tree_.swap(robot_tree_);
   trimmed_points_ = WaypointCache(cache_size_);
 }
 

@@ -67,6 +67,11 @@ class Drrt final : public Planner {
   struct TrimmableTree {
     TrimmableTree(geometry::Point root, const PlannerSetup& setup, const geometry::Box& domain)
         : tree(root, setup.nearest_neighbors, setup.lookups), edges(domain) {}
+    // As if newly built at `root`, keeping the storage (RrtTree::restart).
+    void restart(geometry::Point root, const PlannerSetup& setup) {
+      tree.restart(root, setup.nearest_neighbors, SubtreeExtents::not_kept);
+      edges.clear();
+    }
     RrtTree tree;
     BranchTrimmer edges;
   };
@@ -75,6 +80,7 @@ class Drrt final : public Planner {
   void start_regrowth(const PlanningContext& context);
   void follow_robot(const PlanningContext& context);
   void trim_changed(const PlanningContext& context);
+  void compact_if_sparse(TrimmableTree& trimmed);
   void grow(const PlanningContext& context, const Budget& budget);
   geometry::Point next_sample(const geometry::CollisionChecker& known);
   void merge(std::size_t robot_tree_node, std::size_t goal_tree_node);
@@ -88,7 +94,9 @@ class Drrt final : public Planner {
   WaypointCache trimmed_points_;
   std::optional<TrimmableTree> goal_tree_;
   std::optional<TrimmableTree> robot_tree_;  // while the goal tree does not reach the robot
-  bool sampled_robot_ = false;               // the regrowth's first sample was drawn
+  // The last robot's tree after merging, kept so the next regrowth reuses its storage.
+  std::optional<TrimmableTree> spare_robot_tree_;
+  bool sampled_robot_ = false;  // the regrowth's first sample was drawn
   // The nodes of the followed tree that path_ was made of, robot first.
   std::vector<std::size_t> path_nodes_;
 };

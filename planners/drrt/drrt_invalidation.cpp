@@ -46,11 +46,23 @@ BranchTrimmer::CellRange BranchTrimmer::cells_of(const geometry::Box& box) const
           cell_of(box.min.y, domain_.min.y, rows_), cell_of(box.max.y, domain_.min.y, rows_)};
 }
 
-std::vector<std::size_t>& BranchTrimmer::cell(int column, int row) {
+std::vector<BranchTrimmer::Entry>& BranchTrimmer::cell(int column, int row) {
   return cells_[static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(column)];
 }
 
+bool BranchTrimmer::current(const RrtTree& tree, const Entry& entry) const {
+  return tree.contains(entry.node) && tree.parent(entry.node) != RrtTree::no_parent &&
+         filings_[entry.node] == entry.filing;
+}
+
+void BranchTrimmer::clear() {
+  for (std::vector<Entry>& entries : cells_) entries.clear();
+  filed_up_to_ = 0;
+  filings_.clear();
+}
+
 void BranchTrimmer::file_new_edges(const RrtTree& tree) {
+  filings_.resize(tree.id_bound(), 0);
   for (; filed_up_to_ < tree.id_bound(); ++filed_up_to_) {
     if (tree.contains(filed_up_to_) && tree.parent(filed_up_to_) != RrtTree::no_parent) {
       refile_edge(tree, filed_up_to_);
@@ -59,10 +71,32 @@ void BranchTrimmer::file_new_edges(const RrtTree& tree) {
 }
 
 void BranchTrimmer::refile_edge(const RrtTree& tree, std::size_t node) {
-  const CellRange range = cells_of(edge_extent(tree, node));
+  if (filings_.size() <= node) filings_.resize(tree.id_bound(), 0);
+  const Entry entry{edge_extent(tree, node), node, ++filings_[node]};
+  const CellRange range = cells_of(entry.extent);
   for (int row = range.first_row; row <= range.last_row; ++row) {
-    for (int column = range.first_column; column <= range.last_column; ++column) cell(column, row).push_back(node);
+    for (int column = range.first_column; column <= range.last_column; ++column) cell(column, row).push_back(entry);
   }
+}
+
+void BranchTrimmer::renumber(const RrtTree& tree, const std::vector<std::size_t>& renumbered) {
+  std::vector<std::uint32_t> filings(tree.id_bound(), 0);
+  for (std::size_t node = 0; node < filings_.size(); ++node) {
+    if (renumbered[node] != RrtTree::no_parent) filings[renumbered[node]] = filings_[node];
+  }
+  filings_ = std::move(filings);
+  for (std::vector<Entry>& entries : cells_) {
+    std::size_t kept = 0;
+    for (Entry entry : entries) {
+      entry.node = renumbered[entry.node];
+      if (entry.node != RrtTree::no_parent && current(tree, entry)) entries[kept++] = entry;
+    }
+    entries.resize(kept);
+  }
+  // Compaction keeps the nodes' order, so the filed ones still come first.
+  filed_up_to_ = static_cast<std::size_t>(std::count_if(renumbered.begin(),
+                                                        renumbered.begin() + static_cast<std::ptrdiff_t>(filed_up_to_),
+                                                        [](std::size_t node) { return node != RrtTree::no_parent; }));
 }
 
 std::vector<geometry::Point> BranchTrimmer::trim(RrtTree& tree, const std::vector<geometry::Box>& obstacles,
@@ -74,23 +108,23 @@ std::vector<geometry::Point> BranchTrimmer::trim(RrtTree& tree, const std::vecto
     const CellRange range = cells_of(obstacle);
     for (int row = range.first_row; row <= range.last_row; ++row) {
       for (int column = range.first_column; column <= range.last_column; ++column) {
-        std::vector<std::size_t>& entries = cell(column, row);
+        std::vector<Entry>& entries = cell(column, row);
         for (std::size_t i = 0; i < entries.size();) {
-          const std::size_t node = entries[i];
-          // Removed nodes, new roots and edges moved away by a re-rooting leave the cell.
-          const bool filed_here = tree.contains(node) && tree.parent(node) != RrtTree::no_parent;
-          const geometry::Box extent = filed_here ? edge_extent(tree, node) : geometry::Box{};
-          const CellRange now = cells_of(extent);
-          if (!filed_here || row < now.first_row || row > now.last_row || column < now.first_column ||
-              column > now.last_column) {
+          const Entry& entry = entries[i];
+          if (!geometry::overlaps(entry.extent, obstacle)) {
+            ++i;
+            continue;
+          }
+          // Removed nodes, new roots and edges filed again after a re-rooting leave the cell.
+          if (!current(tree, entry)) {
             entries[i] = entries.back();
             entries.pop_back();
             continue;
           }
           ++i;
-          if (last_seen_[node] == trims_ || !geometry::overlaps(extent, obstacle)) continue;
-          last_seen_[node] = trims_;
-          candidates.push_back(node);
+          if (last_seen_[entry.node] == trims_) continue;
+          last_seen_[entry.node] = trims_;
+          candidates.push_back(entry.node);
         }
       }
     }

@@ -29,7 +29,8 @@ namespace replan::planners {
 std::vector<geometry::Box> changed_obstacle_boxes(const WorldChanges& changes, double robot_half_size);
 
 // The edges of one tree, filed for FindAffectedEdges. Edges are told to it after the tree
-// grows; removals need no telling, as dead entries are dropped when met.
+// grows; removals need no telling, as dead entries are dropped when an obstacle meets
+// them, and all at once when the tree is compacted.
 class BranchTrimmer {
  public:
   // Cells of 32 units: a moving obstacle of the robot's size, inflated, covers at most
@@ -38,10 +39,15 @@ class BranchTrimmer {
 
   explicit BranchTrimmer(const geometry::Box& domain, double cell_size = default_cell_size);
 
+  // Forgets every edge, as if newly built for a new tree, keeping the cells' storage.
+  void clear();
   // Files the edges of the nodes added since the last call (node ids only grow).
   void file_new_edges(const RrtTree& tree);
   // Files the node's edge again after its parent changed (RrtTree::reroot).
   void refile_edge(const RrtTree& tree, std::size_t node);
+  // After RrtTree::compact of `tree`, given its answer: the same edges under their new
+  // ids, those of removed nodes dropped.
+  void renumber(const RrtTree& tree, const std::vector<std::size_t>& renumbered);
   // InvalidateNodes for every box, then TrimRRT. Returns the points of the removed nodes.
   // Candidates are decided in ascending id, skipping those already removed with an
   // ancestor: the same nodes go as when every affected edge is marked first, with fewer
@@ -53,17 +59,28 @@ class BranchTrimmer {
   struct CellRange {
     int first_column, last_column, first_row, last_row;
   };
+  // An edge as filed: its extent kept with it, so that a visit tests the cell's entries
+  // without reading the tree, which only those meeting the obstacle need.
+  struct Entry {
+    geometry::Box extent;
+    std::size_t node;      // standing for the edge to its parent
+    std::uint32_t filing;  // the node's filing this entry belongs to
+  };
   CellRange cells_of(const geometry::Box& box) const;
   int cell_of(double value, double origin, int count) const;
-  std::vector<std::size_t>& cell(int column, int row);
+  std::vector<Entry>& cell(int column, int row);
+  // Is the entry the node's edge as it stands: the node still in the tree, not a root,
+  // and not filed again since?
+  bool current(const RrtTree& tree, const Entry& entry) const;
 
   geometry::Box domain_;
   double inverse_cell_size_;
   int columns_;
   int rows_;
-  std::vector<std::vector<std::size_t>> cells_;  // node ids, standing for the edge to their parent
-  std::size_t filed_up_to_ = 0;                  // nodes below this id have been filed
-  std::vector<std::uint32_t> last_seen_;         // per node: the trim that last met it
+  std::vector<std::vector<Entry>> cells_;
+  std::size_t filed_up_to_ = 0;           // nodes below this id have been filed
+  std::vector<std::uint32_t> filings_;    // per node: how often its edge was filed, 0 if never
+  std::vector<std::uint32_t> last_seen_;  // per node: the trim that last met it
   std::uint32_t trims_ = 0;
 };
 

@@ -131,11 +131,37 @@ void check_trim(RrtTree& tree, BranchTrimmer& trimmer, const WorldChanges& chang
   CHECK(known.collision_checks() - checks_before <= near_edges);
 }
 
+// Re-roots at a random live node, telling the trimmer as the planner does.
+void reroot_at_random(Random& random, RrtTree& tree, BranchTrimmer& trimmer) {
+  std::size_t new_root = random.below(tree.id_bound());
+  while (!tree.contains(new_root)) new_root = random.below(tree.id_bound());
+  std::vector<std::size_t> chain;
+  for (std::size_t node = new_root; node != RrtTree::no_parent; node = tree.parent(node)) chain.push_back(node);
+  tree.reroot(new_root);
+  for (const std::size_t node : chain) {
+    if (tree.parent(node) != RrtTree::no_parent) trimmer.refile_edge(tree, node);
+  }
+}
+
+// Up to `tries` random nodes, each kept only if its edge is free, as a planner's are.
+void add_free_nodes(Random& random, RrtTree& tree, const CollisionChecker& known, int tries) {
+  for (int i = 0; i < tries; ++i) {
+    std::size_t parent = random.below(tree.id_bound());
+    while (!tree.contains(parent)) parent = random.below(tree.id_bound());
+    const Point point = random_point(random);
+    if (known.is_free(Segment{tree.point(parent), point})) tree.add(point, parent);
+  }
+}
+
 }  // namespace
 
-TEST_CASE("trimming removes exactly the nodes whose edge a new obstacle cuts, and their descendants", "[drrt]") {
+TEST_CASE(
+    "trimming removes exactly the nodes whose edge a new obstacle cuts, and their descendants, also after re-rooting "
+    "and compaction",
+    "[drrt]") {
   Random random(0xd2);
   std::size_t removed_in_all = 0;
+  std::size_t compacted = 0;  // trials whose compaction renumbered nodes
   for (int trial = 0; trial < 200; ++trial) {
     INFO("trial " << trial);
     CollisionChecker known(bounds, half_size);
@@ -150,25 +176,45 @@ TEST_CASE("trimming removes exactly the nodes whose edge a new obstacle cuts, an
     removed_in_all += before - tree.size();
 
     // Re-rooting hands edges to their other ends; the trimmer is told as the planner tells it.
-    std::size_t new_root = random.below(tree.id_bound());
-    while (!tree.contains(new_root)) new_root = random.below(tree.id_bound());
-    std::vector<std::size_t> chain;
-    for (std::size_t node = new_root; node != RrtTree::no_parent; node = tree.parent(node)) chain.push_back(node);
-    tree.reroot(new_root);
-    for (const std::size_t node : chain) {
-      if (tree.parent(node) != RrtTree::no_parent) trimmer.refile_edge(tree, node);
-    }
-    for (int i = 0; i < 20; ++i) {
-      std::size_t parent = random.below(tree.id_bound());
-      while (!tree.contains(parent)) parent = random.below(tree.id_bound());
-      const Point point = random_point(random);
-      if (known.is_free(Segment{tree.point(parent), point})) tree.add(point, parent);
-    }
+    reroot_at_random(random, tree, trimmer);
+    add_free_nodes(random, tree, known, 20);
     trimmer.file_new_edges(tree);
+    check_trim(tree, trimmer, random_changes(random, known, next_id), known);
+
+    // Compaction renumbers the nodes; renumbered too, the trimmer still names their edges,
+    // those added but not filed yet included.
+    add_free_nodes(random, tree, known, 20);
+    if (tree.removed_count() > 0) ++compacted;
+    trimmer.renumber(tree, tree.compact());
+    trimmer.file_new_edges(tree);
+    reroot_at_random(random, tree, trimmer);
     check_trim(tree, trimmer, random_changes(random, known, next_id), known);
   }
   // The trials do cut trees, not only leave them whole.
   CHECK(removed_in_all > 1000);
+  CHECK(compacted > 100);
+}
+
+TEST_CASE("a cleared trimmer trims a restarted tree as a new one would", "[drrt]") {
+  Random random(0xc1);
+  LookupCounter lookups;
+  RrtTree tree = random_tree(random, lookups);
+  BranchTrimmer trimmer(bounds, 8);
+  trimmer.file_new_edges(tree);
+  for (int trial = 0; trial < 100; ++trial) {
+    INFO("trial " << trial);
+    // A world of its own for each tree: a planner's trees see changes only after they grew.
+    CollisionChecker old_world(bounds, half_size);
+    ObstacleId next_id = 0;
+    trimmer.trim(tree, changed_obstacle_boxes(random_changes(random, old_world, next_id), half_size), old_world);
+    // The old tree's entries name ids the new tree gives again.
+    tree.restart(random_point(random), NearestNeighborsKind::brute_force, SubtreeExtents::not_kept);
+    trimmer.clear();
+    for (int i = 0; i < 80; ++i) tree.add(random_point(random), random.below(tree.id_bound()));
+    trimmer.file_new_edges(tree);
+    CollisionChecker known(bounds, half_size);
+    check_trim(tree, trimmer, random_changes(random, known, next_id), known);
+  }
 }
 
 TEST_CASE("a moving obstacle's old place cuts nothing; its new place does", "[drrt]") {
