@@ -4,7 +4,8 @@
 //
 // FindAffectedEdges looks only near the changed obstacles: a uniform grid files every edge
 // under the cells its bounding box covers, an obstacle visits the cells its own box covers,
-// and an exact bounding-box reject keeps the edges whose extent meets the obstacle's. Each
+// and an exact bounding-box reject keeps the edges whose extent meets the obstacle's (each
+// entry carries its edge's extent, so the reject reads only the cell). Each
 // edge kept is decided by one query to the known world, so the repair's checks are counted
 // as C.C. and spend the tick's budget like every other check (a private checker holding
 // only the changed boxes, or bare exact segment-box tests, would leave them uncounted).
