@@ -179,14 +179,10 @@ void Drrt::merge(std::size_t robot_tree_node, std::size_t goal_tree_node) {
   // Hung from the joining node, the robot's tree keeps its edges with their directions
   // reversed on the way from the joint to the robot.
   from.reroot(robot_tree_node);
-  std::vector<std::size_t> in_goal_tree(from.id_bound(), RrtTree::no_parent);
-  const std::vector<std::size_t> order = from.subtree(robot_tree_node);
-  in_goal_tree[robot_tree_node] = goal_tree_node;
-  into.reserve(order.size() - 1);
-  for (auto node = order.begin() + 1; node != order.end(); ++node) {
-    in_goal_tree[*node] = into.add(from.point(*node), in_goal_tree[from.parent(*node)]);
-  }
-  path_nodes_ = {in_goal_tree[robot]};
+  const std::vector<GraftedNode> grafted = into.graft(goal_tree_node, from, robot_tree_node);
+  path_nodes_ = {std::find_if(grafted.begin(), grafted.end(), [robot](const GraftedNode& node) {
+                   return node.source == robot;
+                 })->target};
   spare_robot_tree_.swap(robot_tree_);
   trimmed_points_ = WaypointCache(cache_size_);
 }
