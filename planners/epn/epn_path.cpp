@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
-#include <tuple>
 
 #include "geometry/exact/box_ops.h"
 #include "geometry/exact/segment_box.h"
@@ -54,14 +53,13 @@ double turn_angle(geometry::Point a, geometry::Point b, geometry::Point c) {
 
 std::vector<ObstacleRegion> EpnEvaluator::obstacle_regions(const geometry::Segment& segment, std::size_t limit) const {
   std::vector<ObstacleRegion> regions;
-  obstacle_regions(segment, limit, regions);
+  obstacle_regions(segment, distance(segment.source, segment.target), limit, regions);
   return regions;
 }
 
-void EpnEvaluator::obstacle_regions(const geometry::Segment& segment, std::size_t limit,
+void EpnEvaluator::obstacle_regions(const geometry::Segment& segment, double length, std::size_t limit,
                                     std::vector<ObstacleRegion>& regions) const {
   regions.clear();
-  const double length = distance(segment.source, segment.target);
   double resume = 0;         // where the walk goes on, as a parameter of `segment`
   double previous_exit = 0;  // where it left the last rectangle
   while (true) {
@@ -89,7 +87,7 @@ void EpnEvaluator::obstacle_regions(const geometry::Segment& segment, std::size_
   }
 }
 
-std::size_t EpnSegmentMemo::Hash::operator()(const geometry::Segment& segment) const {
+std::size_t EpnSegmentMemo::hash(const geometry::Segment& segment) {
   std::uint64_t hash = 0;
   for (const double coordinate : {segment.source.x, segment.source.y, segment.target.x, segment.target.y}) {
     // -0 and 0 are equal coordinates, so they hash alike.
@@ -100,37 +98,79 @@ std::size_t EpnSegmentMemo::Hash::operator()(const geometry::Segment& segment) c
   return static_cast<std::size_t>(hash);
 }
 
-std::pair<EpnSegmentMemo::Entry&, bool> EpnSegmentMemo::find_or_add(const geometry::Segment& segment) {
-  const auto [entry, added] = entries_.try_emplace(segment);
-  return {entry->second, added};
+void EpnSegmentMemo::clear() {
+  filled_ = 0;
+  if (++world_ != 0) return;
+  // After 2^32 - 1 worlds the numbers start again: every slot is emptied once.
+  for (Slot& slot : slots_) slot.world = 0;
+  world_ = 1;
 }
 
-std::pair<std::size_t, bool> EpnEvaluator::crossings(const geometry::Segment& segment) const {
-  EpnSegmentMemo::Entry* entry = nullptr;
-  if (memo_) {
-    const auto [known, added] = memo_->find_or_add(segment);
-    if (!added) return {known.crossings, known.crosses_static};
-    entry = &known;
+void EpnSegmentMemo::grow() {
+  std::vector<Slot> old(std::max<std::size_t>(2 * slots_.size(), 1024));
+  old.swap(slots_);
+  const std::size_t mask = slots_.size() - 1;
+  for (const Slot& slot : old) {
+    if (slot.world != world_) continue;
+    std::size_t i = hash(slot.segment) & mask;
+    while (slots_[i].world == world_) i = (i + 1) & mask;
+    slots_[i] = slot;
   }
-  obstacle_regions(segment, std::numeric_limits<std::size_t>::max(), regions_);
-  const bool crosses_static = std::any_of(regions_.begin(), regions_.end(),
-                                          [](const ObstacleRegion& region) { return region.static_obstacle; });
-  if (entry) *entry = {regions_.size(), crosses_static, std::nullopt};
-  return {regions_.size(), crosses_static};
 }
 
-double EpnEvaluator::clearance_penalty(const geometry::Segment& segment) const {
-  if (weights_.clearance == 0) return 0;
-  // A segment first met here is free: only free segments are measured.
-  EpnSegmentMemo::Entry* entry = memo_ ? &memo_->find_or_add(segment).first : nullptr;
-  if (entry && entry->clearance_penalty) return *entry->clearance_penalty;
-  const double penalty = measure_clearance_penalty(segment);
-  if (entry) entry->clearance_penalty = penalty;
-  return penalty;
+std::pair<EpnSegmentMemo::Entry&, bool> EpnSegmentMemo::find_or_add(const geometry::Segment& segment) {
+  if (2 * (filled_ + 1) > slots_.size()) grow();
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t i = hash(segment) & mask;; i = (i + 1) & mask) {
+    Slot& slot = slots_[i];
+    if (slot.world != world_) {
+      slot = Slot{segment, {}, world_};
+      ++filled_;
+      return {slot.entry, true};
+    }
+    if (slot.segment == segment) return {slot.entry, false};
+  }
 }
 
-double EpnEvaluator::measure_clearance_penalty(const geometry::Segment& segment) const {
-  const double length = distance(segment.source, segment.target);
+EpnEvaluator::SegmentState EpnEvaluator::segment_state(const geometry::Segment& segment, double length,
+                                                       bool known_free) const {
+  const bool measures_clearance = weights_.clearance != 0;
+  if (known_free && !measures_clearance) return {};
+  EpnSegmentMemo::Entry* entry = nullptr;
+  bool added = true;
+  if (memo_) {
+    const std::pair<EpnSegmentMemo::Entry&, bool> found = memo_->find_or_add(segment);
+    entry = &found.first;
+    added = found.second;
+  }
+  SegmentState state;
+  if (!known_free) {
+    if (added) {
+      obstacle_regions(segment, length, std::numeric_limits<std::size_t>::max(), regions_);
+      state.crossings = regions_.size();
+      state.crosses_static = std::any_of(regions_.begin(), regions_.end(),
+                                         [](const ObstacleRegion& region) { return region.static_obstacle; });
+      if (entry) {
+        entry->crossings = state.crossings;
+        entry->crosses_static = state.crosses_static;
+      }
+    } else {
+      state.crossings = entry->crossings;
+      state.crosses_static = entry->crosses_static;
+    }
+  }
+  // A segment first met as free is entered as free: only free segments are measured.
+  if (state.crossings > 0 || !measures_clearance) return state;
+  if (entry && entry->clearance_penalty) {
+    state.clearance_penalty = *entry->clearance_penalty;
+  } else {
+    state.clearance_penalty = measure_clearance_penalty(segment, length);
+    if (entry) entry->clearance_penalty = state.clearance_penalty;
+  }
+  return state;
+}
+
+double EpnEvaluator::measure_clearance_penalty(const geometry::Segment& segment, double length) const {
   // A segment of no length has no side; any direction will do.
   const double normal_x = length > 0 ? -(segment.target.y - segment.source.y) / length : 0;
   const double normal_y = length > 0 ? (segment.target.x - segment.source.x) / length : 1;
@@ -268,14 +308,16 @@ void EpnPath::evaluate(const EpnEvaluator& evaluator) {
       node.length = distance(node.point, nodes_[i + 1].point);
       node.length_current = true;
     }
-    if (!node.segment_current) {
-      std::tie(node.crossings, node.crosses_static) = evaluator.crossings(segment(i));
-      node.segment_current = true;
-      node.clearance_current = false;
-    }
-    if (node.crossings == 0 && !node.clearance_current) {
-      node.clearance_penalty = evaluator.clearance_penalty(segment(i));
-      node.clearance_current = true;
+    const bool known_free = node.segment_current && node.crossings == 0;
+    if (!node.segment_current || (known_free && !node.clearance_current)) {
+      const EpnEvaluator::SegmentState state = evaluator.segment_state(segment(i), node.length, known_free);
+      if (!node.segment_current) {
+        node.crossings = state.crossings;
+        node.crosses_static = state.crosses_static;
+        node.segment_current = true;
+      }
+      node.clearance_current = node.crossings == 0;
+      if (node.clearance_current) node.clearance_penalty = state.clearance_penalty;
     }
     feasible_ = feasible_ && node.crossings == 0;
   }

@@ -26,10 +26,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
-#include <memory_resource>
 #include <optional>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -66,18 +65,26 @@ class EpnSegmentMemo {
   };
 
   // The segment's entry, and whether it is new (as default-constructed, to be filled in).
+  // The reference holds until the next call.
   std::pair<Entry&, bool> find_or_add(const geometry::Segment& segment);
-  // The world changed.
-  void clear() { entries_.clear(); }
+  // The world changed. No slot is touched: the slots of earlier worlds count as empty.
+  void clear();
 
  private:
-  struct Hash {
-    std::size_t operator()(const geometry::Segment& segment) const;
+  struct Slot {
+    geometry::Segment segment;
+    Entry entry;
+    std::uint32_t world = 0;  // the world it was filled in; 0: never
   };
-  // Every tick fills the memo afresh: the pool keeps the entries' memory from one tick to
-  // the next instead of returning it to the heap.
-  std::pmr::unsynchronized_pool_resource pool_;
-  std::pmr::unordered_map<geometry::Segment, Entry, Hash> entries_{&pool_};
+  static std::size_t hash(const geometry::Segment& segment);
+  // Twice the slots, the entries of this world moved over.
+  void grow();
+
+  // Open addressing with linear probing, a power of two long and at most half full: a
+  // lookup reads one or two slots in a row, where a node map chases a pointer per entry.
+  std::vector<Slot> slots_;
+  std::size_t filled_ = 0;   // slots of this world
+  std::uint32_t world_ = 1;  // the current world's number
 };
 
 // The questions an evaluation or an operator asks of the known world, all counted; with a
@@ -93,13 +100,15 @@ class EpnEvaluator {
   // check per rectangle met, plus one if the segment's rest is free. Empty iff free.
   std::vector<ObstacleRegion> obstacle_regions(const geometry::Segment& segment,
                                                std::size_t limit = std::numeric_limits<std::size_t>::max()) const;
-  // The same, into `regions` (cleared first).
-  void obstacle_regions(const geometry::Segment& segment, std::size_t limit,
-                        std::vector<ObstacleRegion>& regions) const;
-  // The segment's count of obstacle regions, and whether one is static.
-  std::pair<std::size_t, bool> crossings(const geometry::Segment& segment) const;
-  // Xiao's c_i of a free segment; no check when clearance has no weight.
-  double clearance_penalty(const geometry::Segment& segment) const;
+  // What evaluating a segment of `length` needs: its obstacle regions' count and whether
+  // one is static (unless `known_free`: an operator checked it), and when it is free, Xiao's
+  // c_i (no check when clearance has no weight). One memo lookup for both.
+  struct SegmentState {
+    std::size_t crossings = 0;
+    bool crosses_static = false;
+    double clearance_penalty = 0;
+  };
+  SegmentState segment_state(const geometry::Segment& segment, double length, bool known_free) const;
   bool is_free(geometry::Point point) const { return known_.is_free(point); }
   bool is_free(const geometry::Segment& segment) const { return known_.is_free(segment); }
 
@@ -107,13 +116,17 @@ class EpnEvaluator {
   const EpnWeights& weights() const { return weights_; }
 
  private:
-  double measure_clearance_penalty(const geometry::Segment& segment) const;
+  // The same, into `regions` (cleared first); `length` is the segment's, as distance()
+  // gives it, which evaluation has already.
+  void obstacle_regions(const geometry::Segment& segment, double length, std::size_t limit,
+                        std::vector<ObstacleRegion>& regions) const;
+  double measure_clearance_penalty(const geometry::Segment& segment, double length) const;
 
   const geometry::CollisionChecker& known_;
   EpnWeights weights_;
   EpnSegmentMemo* memo_;
   const EpnObstacleBoxes* boxes_;
-  // crossings() reuses its capacity rather than allocating for every segment it walks.
+  // segment_state() reuses its capacity rather than allocating for every segment it walks.
   mutable std::vector<ObstacleRegion> regions_;
 };
 

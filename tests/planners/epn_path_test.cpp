@@ -1,7 +1,9 @@
 #include "planners/epn/epn_path.h"
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <map>
 
 #include "geometry/base/random.h"
 
@@ -223,4 +225,35 @@ TEST_CASE("smooth(p) is the sharpest turn over its shorter segment at every corn
     INFO("trial " << trial);
     CHECK(path.smoothness() == sharpest);
   }
+}
+
+// Against a std::map filled alongside: enough segments to make the table grow several
+// times, many asked again, and a world change that must forget them all.
+TEST_CASE("the segment memo answers as a map of the segments given in this world", "[epn]") {
+  EpnSegmentMemo memo;
+  replan::Random random(5);
+  for (int world = 0; world < 3; ++world) {
+    std::map<std::array<double, 4>, std::size_t> truth;
+    for (int k = 0; k < 5000; ++k) {
+      // A coarse lattice, so that many segments come again.
+      const auto coordinate = [&] { return static_cast<double>(random.below(12)); };
+      const Segment segment{{coordinate(), coordinate()}, {coordinate(), coordinate()}};
+      const auto key = std::array{segment.source.x, segment.source.y, segment.target.x, segment.target.y};
+      const auto [entry, added] = memo.find_or_add(segment);
+      const auto known = truth.find(key);
+      REQUIRE(added == (known == truth.end()));
+      if (added) {
+        entry.crossings = truth.size() + 1;
+        truth[key] = entry.crossings;
+      } else {
+        REQUIRE(entry.crossings == known->second);
+      }
+    }
+    memo.clear();
+  }
+  // -0 and 0 are one coordinate.
+  memo.find_or_add(Segment{{0, 1}, {2, 3}}).first.crossings = 7;
+  const auto [entry, added] = memo.find_or_add(Segment{{-0.0, 1}, {2, 3}});
+  CHECK_FALSE(added);
+  CHECK(entry.crossings == 7);
 }
