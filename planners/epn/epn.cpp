@@ -105,10 +105,10 @@ void EpnNavigator::update(const PlanningContext& context, const Path& followed) 
   }
   for (EpnIndividual& individual : population_.individuals()) {
     follow_robot(individual.path, context.robot, passed);
-    individual.path.forget_near(regions);
+    individual.path.forget_near(regions, near_regions_);
     for (EpnPath& ancestor : individual.memory) {
       follow_robot(ancestor, context.robot, passed);
-      ancestor.forget_near(regions);
+      ancestor.forget_near(regions, near_regions_);
     }
   }
   population_.evaluate(evaluator_for(context));

@@ -93,8 +93,9 @@ class EpnNavigator {
 
   EpnSettings settings_;
   EpnPopulation population_;
-  EpnSegmentMemo memo_;     // for the world of the current tick
-  EpnObstacleBoxes boxes_;  // filed for the world of the current tick
+  EpnSegmentMemo memo_;                                      // for the world of the current tick
+  EpnObstacleBoxes boxes_;                                   // filed for the world of the current tick
+  std::vector<const EpnPath::ChangedRegion*> near_regions_;  // for forget_near, kept for its capacity
   bool seeded_ = false;
   std::vector<geometry::Point> offered_;
   std::optional<std::size_t> followed_;  // the individual offered

@@ -211,6 +211,7 @@ EpnPath EpnPath::copy_with_room(std::size_t extra) const {
   copy.evaluated_ = evaluated_;
   copy.feasible_ = feasible_;
   copy.cost_ = cost_;
+  copy.totals_ = totals_;
   return copy;
 }
 
@@ -254,39 +255,47 @@ void EpnPath::mark_segment_free(std::size_t i) {
 }
 
 bool EpnPath::forget_near(const std::vector<ChangedRegion>& regions) {
+  std::vector<const ChangedRegion*> near;
+  return forget_near(regions, near);
+}
+
+bool EpnPath::forget_near(const std::vector<ChangedRegion>& regions, std::vector<const ChangedRegion*>& near) {
   // Only the regions that reach the path's bounding box can reach a node or a segment.
   geometry::Box extent{nodes_.front().point, nodes_.front().point};
   for (const Node& node : nodes_) extent = joined_box(extent, {node.point, node.point});
-  std::vector<ChangedRegion> near;  // copies, so the loops below read one array
+  near.clear();
   for (const ChangedRegion& region : regions) {
-    if (geometry::overlaps(extent, region.box)) near.push_back(region);
+    if (geometry::overlaps(extent, region.box)) near.push_back(&region);
   }
   if (near.empty()) return false;
+  // By left edge, so that a segment's walk over them stops at the first beyond its right.
+  std::sort(near.begin(), near.end(),
+            [](const ChangedRegion* a, const ChangedRegion* b) { return a->box.min.x < b->box.min.x; });
   bool forgot = false;
-  // Node by node, each against every region near: a segment's bounding box is made once,
-  // and a state is forgotten at the first region that reaches it.
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    Node& node = nodes_[i];
-    for (const ChangedRegion& region : near) {
-      if (geometry::contains(region.box, node.point)) {
-        node.point_current = false;
-        forgot = true;
-        break;
-      }
-    }
-    if (i + 1 == nodes_.size()) break;
+  const std::size_t last = nodes_.size() - 1;
+  // Segment by segment, against the regions its bounding box reaches. A node inside a
+  // region is in the bounding box of its segments too (both boxes are closed), so each
+  // node is tested with its outgoing segment, and the goal with the last.
+  for (std::size_t i = 0; i < last; ++i) {
     const geometry::Segment here = segment(i);
     const geometry::Box bounds = geometry::bounding_box(here);
     // A segment through a static obstacle stays unfeasible whatever the moving ones do.
-    const bool only_appearing = node.segment_current && node.crosses_static;
-    for (const ChangedRegion& region : near) {
-      if (only_appearing && region.change == Change::moved) continue;
-      // The exact test only where the bounding box reaches the region: most of a path is
-      // far from any one change.
-      if (geometry::overlaps(bounds, region.box) && geometry::do_intersect(here, region.box)) {
+    const bool only_appearing = nodes_[i].segment_current && nodes_[i].crosses_static;
+    bool segment_forgotten = false;
+    for (const ChangedRegion* region : near) {
+      if (region->box.min.x > bounds.max.x) break;
+      if (!geometry::overlaps(bounds, region->box)) continue;
+      for (const std::size_t end : {i, i + 1}) {
+        if ((end == i || end == last) && geometry::contains(region->box, nodes_[end].point)) {
+          nodes_[end].point_current = false;
+          forgot = true;
+        }
+      }
+      if (segment_forgotten || (only_appearing && region->change == Change::moved)) continue;
+      if (geometry::do_intersect(here, region->box)) {
         forget_segment(i);
+        segment_forgotten = true;
         forgot = true;
-        break;
       }
     }
   }
@@ -302,6 +311,7 @@ void EpnPath::forget_all() {
 void EpnPath::evaluate(const EpnEvaluator& evaluator) {
   const std::size_t last = nodes_.size() - 1;
   feasible_ = true;
+  totals_ = {};
   for (std::size_t i = 0; i < last; ++i) {
     Node& node = nodes_[i];
     if (!node.length_current) {
@@ -320,6 +330,11 @@ void EpnPath::evaluate(const EpnEvaluator& evaluator) {
       if (node.clearance_current) node.clearance_penalty = state.clearance_penalty;
     }
     feasible_ = feasible_ && node.crossings == 0;
+    // In the order of the segments, as eq. 2.1 and 2.2 take them.
+    totals_.length += node.length;
+    totals_.worst_clearance = std::max(totals_.worst_clearance, node.clearance_penalty);
+    totals_.crossings += node.crossings;
+    totals_.unfeasible_segments += node.crossings > 0 ? 1 : 0;
   }
   for (std::size_t i = 0; i <= last; ++i) {
     Node& node = nodes_[i];
@@ -335,22 +350,10 @@ void EpnPath::evaluate(const EpnEvaluator& evaluator) {
   evaluated_ = true;
 }
 
-std::size_t EpnPath::intersections() const {
-  std::size_t total = 0;
-  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) total += nodes_[i].crossings;
-  return total;
-}
-
 double EpnPath::intersections_per_unfeasible_segment() const {
-  std::size_t unfeasible = 0;
-  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) unfeasible += nodes_[i].crossings > 0 ? 1 : 0;
-  return unfeasible == 0 ? 0 : static_cast<double>(intersections()) / static_cast<double>(unfeasible);
-}
-
-double EpnPath::length() const {
-  double total = 0;
-  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) total += nodes_[i].length;
-  return total;
+  return totals_.unfeasible_segments == 0
+             ? 0
+             : static_cast<double>(totals_.crossings) / static_cast<double>(totals_.unfeasible_segments);
 }
 
 double EpnPath::smoothness() const {
@@ -376,12 +379,6 @@ double EpnPath::smoothness() const {
     ++corners;
   }
   return sharpest;
-}
-
-double EpnPath::clearance() const {
-  double worst = 0;
-  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) worst = std::max(worst, nodes_[i].clearance_penalty);
-  return worst;
 }
 
 }  // namespace replan::planners

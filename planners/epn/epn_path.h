@@ -133,13 +133,15 @@ class EpnEvaluator {
 class EpnPath {
  public:
   // A node and its feasibility state b, which the next evaluation brings up to date.
+  // The flags last, together: 48 bytes a node rather than 72 with them between the
+  // numbers, and operators copy paths every generation.
   struct Node {
     geometry::Point point;
-    bool point_free = true;
     std::size_t crossings = 0;     // obstacle regions the segment to the next node crosses
-    bool crosses_static = false;   // one of them is static
     double clearance_penalty = 0;  // c_i of that segment, when it is free
     double length = 0;             // of that segment: eq. 2.1 sums them, smooth(p) divides by them
+    bool point_free = true;
+    bool crosses_static = false;  // one of the regions is static
     bool point_current = false;
     bool segment_current = false;
     bool clearance_current = false;
@@ -178,6 +180,9 @@ class EpnPath {
   // Forgets the states that obstacles appearing or moving inside the regions may have
   // changed; no check. True if it forgot any.
   bool forget_near(const std::vector<ChangedRegion>& regions);
+  // The same, with `near` for the regions near the path: its capacity is kept from one
+  // call to the next.
+  bool forget_near(const std::vector<ChangedRegion>& regions, std::vector<const ChangedRegion*>& near);
   void forget_all();
 
   // Brings every state up to date with the evaluator's world, then both evaluations.
@@ -188,11 +193,11 @@ class EpnPath {
   bool feasible() const { return feasible_; }
   // eq. 2.1 when feasible, eq. 2.2 otherwise; smaller is better in both.
   double cost() const { return cost_; }
-  std::size_t intersections() const;                    // μ
-  double intersections_per_unfeasible_segment() const;  // η
-  double length() const;                                // dist(p)
-  double smoothness() const;                            // smooth(p)
-  double clearance() const;                             // clear(p), of a feasible path
+  std::size_t intersections() const { return totals_.crossings; }  // μ
+  double intersections_per_unfeasible_segment() const;             // η
+  double length() const { return totals_.length; }                 // dist(p)
+  double smoothness() const;                                       // smooth(p)
+  double clearance() const { return totals_.worst_clearance; }     // clear(p), of a feasible path
 
  private:
   EpnPath() = default;
@@ -202,6 +207,14 @@ class EpnPath {
   bool evaluated_ = false;
   bool feasible_ = false;
   double cost_ = 0;
+  // What evaluate() summed over the segments as it went, for both evaluations.
+  struct Totals {
+    double length = 0;
+    double worst_clearance = 0;  // the largest c_i
+    std::size_t crossings = 0;
+    std::size_t unfeasible_segments = 0;
+  };
+  Totals totals_;
 };
 
 // The smallest box holding both.

@@ -1,11 +1,14 @@
 #include "planners/epn/epn_path.h"
 
+#include <algorithm>
 #include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 
 #include "geometry/base/random.h"
+#include "geometry/exact/box_ops.h"
+#include "geometry/exact/segment_box.h"
 
 using namespace replan::geometry;
 using namespace replan::planners;
@@ -256,4 +259,84 @@ TEST_CASE("the segment memo answers as a map of the segments given in this world
   const auto [entry, added] = memo.find_or_add(Segment{{-0.0, 1}, {2, 3}});
   CHECK_FALSE(added);
   CHECK(entry.crossings == 7);
+}
+
+// From scratch, on paths and changes on a coarse lattice, so that nodes fall on the
+// regions' edges and segments touch their corners: a node is forgotten iff a region
+// (closed) holds it; a segment iff a region meets it, a moving one only if the segment was
+// not known to cross a static obstacle.
+TEST_CASE("forget_near forgets exactly the nodes and segments the changes reach", "[epn]") {
+  const CollisionChecker known = three_walls();
+  replan::Random random(17);
+  const auto lattice = [&](double step, int count) { return step * static_cast<double>(random.below(count)); };
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<Point> points;
+    const int nodes = 2 + static_cast<int>(random.below(12));
+    for (int i = 0; i < nodes; ++i) points.push_back({5 + lattice(10, 30), 5 + lattice(10, 10)});
+    EpnPath path(points);
+    path.evaluate(EpnEvaluator(known, length_only()));
+    std::vector<EpnPath::ChangedRegion> regions;
+    const int changes = static_cast<int>(random.below(6));
+    for (int k = 0; k < changes; ++k) {
+      const Point corner{lattice(10, 30), lattice(10, 10)};
+      regions.push_back({Box{corner, {corner.x + lattice(5, 6), corner.y + lattice(5, 6)}},
+                         random.chance(0.5) ? EpnPath::Change::moved : EpnPath::Change::appeared});
+    }
+    const EpnPath before = path;
+    const bool forgot = path.forget_near(regions);
+    bool expected_forgot = false;
+    INFO("trial " << trial);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const bool held = std::any_of(regions.begin(), regions.end(), [&](const EpnPath::ChangedRegion& region) {
+        return contains(region.box, points[i]);
+      });
+      CHECK(path.node(i).point_current == !held);
+      expected_forgot = expected_forgot || held;
+      if (i + 1 == points.size()) break;
+      const Segment segment{points[i], points[i + 1]};
+      const bool static_crossed = before.node(i).crosses_static;
+      const bool met = std::any_of(regions.begin(), regions.end(), [&](const EpnPath::ChangedRegion& region) {
+        return (region.change == EpnPath::Change::appeared || !static_crossed) && do_intersect(segment, region.box);
+      });
+      CHECK(path.node(i).segment_current == !met);
+      expected_forgot = expected_forgot || met;
+    }
+    CHECK(forgot == expected_forgot);
+    CHECK(path.evaluated() == !expected_forgot);
+  }
+}
+
+// From scratch after every edit: dist(p) sums the segments' lengths in order, μ their
+// crossings, η over the unfeasible ones, and eq. 2.2 is μ + η.
+TEST_CASE("the evaluations' sums are made afresh after every edit", "[epn]") {
+  const CollisionChecker known = three_walls();
+  const EpnEvaluator evaluator(known, length_only());
+  replan::Random random(23);
+  EpnPath path({{20, 50}, {280, 50}});
+  for (int edit = 0; edit < 300; ++edit) {
+    const Point point{5 + static_cast<double>(random.below(290)), 5 + static_cast<double>(random.below(90))};
+    if (path.size() > 2 && random.chance(0.3)) {
+      path.erase_node(1 + random.below(path.size() - 2));
+    } else if (path.size() > 2 && random.chance(0.5)) {
+      path.move_node(1 + random.below(path.size() - 2), point);
+    } else {
+      path.insert_node(1 + random.below(path.size() - 1), point);
+    }
+    path.evaluate(evaluator);
+    double length = 0;
+    std::size_t crossings = 0, unfeasible = 0;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      length += distance(path.point(i), path.point(i + 1));
+      const std::size_t crossed = EpnEvaluator(known, length_only()).obstacle_regions(path.segment(i)).size();
+      crossings += crossed;
+      unfeasible += crossed > 0 ? 1 : 0;
+    }
+    INFO("edit " << edit);
+    CHECK(path.length() == length);
+    CHECK(path.intersections() == crossings);
+    CHECK(path.feasible() == (crossings == 0));
+    const double eta = unfeasible == 0 ? 0 : static_cast<double>(crossings) / static_cast<double>(unfeasible);
+    CHECK(path.intersections_per_unfeasible_segment() == eta);
+    CHECK(path.cost() == (path.feasible() ? length : static_cast<double>(crossings) + eta));
+  }
 }
