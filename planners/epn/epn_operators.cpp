@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
-#include "planners/core/path.h"
 #include "planners/core/sampling.h"
 
 namespace replan::planners {
@@ -24,12 +24,18 @@ geometry::Point inside_free_bounds(geometry::Point p, const geometry::CollisionC
           std::clamp(p.y, std::nextafter(bounds.min.y, up), std::nextafter(bounds.max.y, -up))};
 }
 
-std::vector<std::size_t> unfeasible_segments(const EpnPath& path) {
-  std::vector<std::size_t> segments;
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    if (path.node(i).crossings > 0) segments.push_back(i);
+// One of the path's unfeasible segments, uniformly; none when it has none. Counted, then
+// walked to: no list of them is made.
+std::optional<std::size_t> pick_unfeasible_segment(const EpnPath& path, Random& random) {
+  std::size_t unfeasible = 0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) unfeasible += path.node(i).crossings > 0 ? 1 : 0;
+  if (unfeasible == 0) return std::nullopt;
+  std::size_t skip = uniform_index(random, 0, unfeasible - 1);
+  for (std::size_t i = 0;; ++i) {
+    if (path.node(i).crossings == 0) continue;
+    if (skip == 0) return i;
+    --skip;
   }
-  return segments;
 }
 
 // Twice the signed area of o, p, q: positive when q is to the left of o -> p.
@@ -42,7 +48,8 @@ double turn(geometry::Point o, geometry::Point p, geometry::Point q) {
 std::vector<geometry::Point> chain_around(geometry::Point a, geometry::Point b,
                                           const std::array<geometry::Point, 4>& corners, double side) {
   const double dx = b.x - a.x, dy = b.y - a.y;
-  std::vector<geometry::Point> candidates;
+  std::vector<geometry::Point> candidates;  // the corners on that side, then b
+  candidates.reserve(corners.size() + 1);
   for (const geometry::Point corner : corners) {
     if (turn(a, b, corner) * side >= 0) candidates.push_back(corner);
   }
@@ -50,7 +57,9 @@ std::vector<geometry::Point> chain_around(geometry::Point a, geometry::Point b,
   std::sort(candidates.begin(), candidates.end(),
             [&](geometry::Point p, geometry::Point q) { return along(p) < along(q); });
   candidates.push_back(b);
-  std::vector<geometry::Point> chain{a};
+  std::vector<geometry::Point> chain;
+  chain.reserve(candidates.size() + 1);
+  chain.push_back(a);
   for (const geometry::Point p : candidates) {
     // A chain around the left side turns right at every corner, and the other way round.
     while (chain.size() >= 2 && turn(chain[chain.size() - 2], chain.back(), p) * side >= 0) chain.pop_back();
@@ -59,7 +68,12 @@ std::vector<geometry::Point> chain_around(geometry::Point a, geometry::Point b,
   return chain;
 }
 
-double chain_length(const std::vector<geometry::Point>& chain) { return Path(chain).length(); }
+// As Path::length() sums, without copying the chain into a Path.
+double chain_length(const std::vector<geometry::Point>& chain) {
+  double total = 0;
+  for (std::size_t i = 1; i < chain.size(); ++i) total += distance(chain[i - 1], chain[i]);
+  return total;
+}
 
 }  // namespace
 
@@ -119,9 +133,9 @@ std::optional<EpnPath> mutate_2(const EpnPath& parent, const EpnOperatorTools& t
 }
 
 std::optional<EpnPath> insert_delete(const EpnPath& parent, const EpnOperatorTools& tools) {
-  const std::vector<std::size_t> unfeasible = unfeasible_segments(parent);
-  if (unfeasible.empty()) return std::nullopt;
-  const std::size_t segment = unfeasible[uniform_index(tools.random, 0, unfeasible.size() - 1)];
+  const std::optional<std::size_t> picked = pick_unfeasible_segment(parent, tools.random);
+  if (!picked) return std::nullopt;
+  const std::size_t segment = *picked;
   const geometry::Point from = parent.point(segment);
   const geometry::Point to = parent.point(segment + 1);
   const double t = tools.random.uniform01();
@@ -188,9 +202,9 @@ std::optional<EpnPath> smooth(const EpnPath& parent, const EpnOperatorTools& too
 }
 
 std::optional<EpnPath> repair(const EpnPath& parent, const EpnOperatorTools& tools) {
-  const std::vector<std::size_t> unfeasible = unfeasible_segments(parent);
-  if (unfeasible.empty()) return std::nullopt;
-  const std::size_t segment = unfeasible[uniform_index(tools.random, 0, unfeasible.size() - 1)];
+  const std::optional<std::size_t> picked = pick_unfeasible_segment(parent, tools.random);
+  if (!picked) return std::nullopt;
+  const std::size_t segment = *picked;
   const geometry::Point a = parent.point(segment);
   const geometry::Point b = parent.point(segment + 1);
   if (a == b) return std::nullopt;  // a node inside an obstacle, with no direction to pull in

@@ -6,6 +6,20 @@
 #include "planners/core/sampling.h"
 
 namespace replan::planners {
+namespace {
+
+std::uint8_t operator_bit(EpnOperator op) { return static_cast<std::uint8_t>(1u << static_cast<std::size_t>(op)); }
+
+// A bit for each operator that can work on the path.
+std::uint8_t suited_operators(const EpnPath& path) {
+  std::uint8_t suited = 0;
+  for (const EpnOperator op : epn_operators) {
+    if (can_apply(op, path)) suited |= operator_bit(op);
+  }
+  return suited;
+}
+
+}  // namespace
 
 OperatorProbabilities::OperatorProbabilities(const EpnAdaptation& adaptation, Random& random)
     : adaptation_(adaptation) {
@@ -84,6 +98,7 @@ void EpnPopulation::add(EpnPath path) {
 void EpnPopulation::clear() {
   individuals_.clear();
   ranking_.clear();
+  suited_.clear();
   ranked_ = true;
 }
 
@@ -98,6 +113,8 @@ const std::vector<std::size_t>& EpnPopulation::ranking() const {
     ranking_.resize(individuals_.size());
     std::iota(ranking_.begin(), ranking_.end(), std::size_t{0});
     std::sort(ranking_.begin(), ranking_.end(), [this](std::size_t a, std::size_t b) { return ranks_before(a, b); });
+    suited_.resize(individuals_.size());
+    for (std::size_t i = 0; i < individuals_.size(); ++i) suited_[i] = suited_operators(individuals_[i].path);
     ranked_ = true;
   }
   return ranking_;
@@ -105,6 +122,8 @@ const std::vector<std::size_t>& EpnPopulation::ranking() const {
 
 void EpnPopulation::rerank(std::size_t i) {
   if (!ranked_) return;  // sorted afresh when next asked
+  if (i >= suited_.size()) suited_.resize(i + 1);
+  suited_[i] = suited_operators(individuals_[i].path);
   const auto held = std::find(ranking_.begin(), ranking_.end(), i);
   if (held != ranking_.end()) ranking_.erase(held);
   const auto place =
@@ -158,7 +177,7 @@ void EpnPopulation::evaluate(const EpnEvaluator& evaluator) {
 void EpnPopulation::gather_candidates(std::optional<EpnOperator> op, std::optional<std::size_t> excluded) {
   candidates_.clear();
   for (const std::size_t i : ranking()) {
-    if (i != excluded && (!op || can_apply(*op, individuals_[i].path))) candidates_.push_back(i);
+    if (i != excluded && (!op || (suited_[i] & operator_bit(*op)) != 0)) candidates_.push_back(i);
   }
 }
 
@@ -190,14 +209,15 @@ std::optional<std::size_t> EpnPopulation::replace_worst(EpnPath child, std::vect
 }
 
 std::optional<EpnGeneration> EpnPopulation::generation(const EpnEvaluator& evaluator, Random& random) {
+  ranking();  // brings suited_ up to date too
+  const std::uint8_t suited_by_any =
+      std::accumulate(suited_.begin(), suited_.end(), std::uint8_t{0},
+                      [](std::uint8_t sum, std::uint8_t suited) { return static_cast<std::uint8_t>(sum | suited); });
   std::array<bool, epn_operator_count> usable{};
   bool any_usable = false;
   for (const EpnOperator op : epn_operators) {
     const bool suits =
-        op == EpnOperator::crossover
-            ? individuals_.size() >= 2
-            : std::any_of(individuals_.begin(), individuals_.end(),
-                          [op](const EpnIndividual& individual) { return can_apply(op, individual.path); });
+        op == EpnOperator::crossover ? individuals_.size() >= 2 : (suited_by_any & operator_bit(op)) != 0;
     usable[static_cast<std::size_t>(op)] = suits;
     any_usable = any_usable || suits;
   }

@@ -23,6 +23,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -115,7 +116,8 @@ class EpnPopulation {
   // Whether individual a comes before b in the ranking: is_better, equals by index. A
   // strict total order, so ranks are unique.
   bool ranks_before(std::size_t a, std::size_t b) const;
-  // Every index, best first; sorted afresh after edits it did not see.
+  // Every index, best first; sorted afresh after edits it did not see (and suited_ made
+  // afresh with it).
   const std::vector<std::size_t>& ranking() const;
   // Individual i is new or has changed: moves it to its rank.
   void rerank(std::size_t i);
@@ -137,7 +139,10 @@ class EpnPopulation {
   // The ranking, kept as individuals come and go, so that a generation finds the best,
   // the worst and a parent of any rank without sorting or scanning the population.
   mutable std::vector<std::size_t> ranking_;
-  mutable bool ranked_ = true;           // ranking_ holds every individual in order
+  mutable bool ranked_ = true;  // ranking_ holds every individual in order
+  // By individual, a bit for each operator that can work on it (can_apply): what every
+  // generation asks of every individual, kept with the ranking as individuals change.
+  mutable std::vector<std::uint8_t> suited_;
   std::vector<std::size_t> candidates_;  // kept for its capacity
 };
 

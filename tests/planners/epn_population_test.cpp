@@ -1,5 +1,7 @@
 #include "planners/epn/epn_population.h"
 
+#include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <numeric>
 
@@ -201,4 +203,52 @@ TEST_CASE("with memory, an individual a change made unfeasible takes back its go
   CHECK(individual.path.feasible());
   REQUIRE(individual.memory.size() == 1);
   CHECK_FALSE(individual.memory.front().feasible());
+}
+
+// Truth by scanning the population before each generation with can_apply: the operator
+// drawn suits some individual, while offspring replace individuals and, now and then,
+// every individual is edited in place into a path of another kind.
+TEST_CASE("a generation draws only an operator that some individual suits", "[epn]") {
+  CollisionChecker known(Box{{0, 0}, {100, 100}}, 0);
+  known.add_static(Obstacle{0, Box{{45, 0}, {55, 60}}});
+  const EpnEvaluator evaluator(known, length_only());
+  const auto random_path = [&](Random& random, bool through_wall) {
+    const double y = through_wall ? 30 : 80;
+    std::vector<Point> points{{10, y}};
+    const std::size_t intermediate = random.below(3);
+    for (std::size_t k = 0; k < intermediate; ++k) points.push_back({20.0 + 20.0 * static_cast<double>(k), y});
+    points.push_back({90, y});
+    EpnPath path(points);
+    path.evaluate(evaluator);
+    return path;
+  };
+  const auto suited_by_some = [](const EpnPopulation& population, EpnOperator op) {
+    return std::any_of(population.individuals().begin(), population.individuals().end(),
+                       [op](const EpnIndividual& individual) { return can_apply(op, individual.path); });
+  };
+  std::array<int, replan::planners::epn_operator_count> drawn{};
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    EpnPopulationSettings settings;
+    settings.size = 6;
+    Random random(seed);
+    EpnPopulation population(settings, random);
+    for (std::size_t i = 0; i < settings.size; ++i) population.add(random_path(random, random.chance(0.5)));
+    for (int generation = 0; generation < 60; ++generation) {
+      if (generation % 20 == 19) {
+        // All of one kind, edited in place.
+        const bool through_wall = random.chance(0.5);
+        for (EpnIndividual& individual : population.individuals()) individual.path = random_path(random, through_wall);
+      }
+      const EpnPopulation& view = population;
+      std::array<bool, replan::planners::epn_operator_count> usable{};
+      for (const EpnOperator op : epn_operators) usable[static_cast<std::size_t>(op)] = suited_by_some(view, op);
+      const auto result = population.generation(evaluator, random);
+      REQUIRE(result);
+      INFO("seed " << seed << ", generation " << generation << ", " << to_string(result->op));
+      CHECK(usable[static_cast<std::size_t>(result->op)]);
+      ++drawn[static_cast<std::size_t>(result->op)];
+    }
+  }
+  // Every operator was drawn: the population held paths of each kind.
+  for (const EpnOperator op : epn_operators) CHECK(drawn[static_cast<std::size_t>(op)] > 0);
 }
