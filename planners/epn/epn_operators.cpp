@@ -180,7 +180,9 @@ std::optional<EpnPath> smooth(const EpnPath& parent, const EpnOperatorTools& too
   std::vector<double> turns(parent.size(), 0.0);
   double total = 0;
   for (std::size_t i = 1; i + 1 < parent.size(); ++i) {
-    turns[i] = turn_angle(parent.point(i - 1), parent.point(i), parent.point(i + 1));
+    // The evaluation keeps the turns it measured.
+    const EpnPath::Node& node = parent.node(i);
+    turns[i] = node.turn_current ? node.turn : turn_angle(parent.point(i - 1), parent.point(i), parent.point(i + 1));
     total += turns[i];
   }
   if (!(total > 0)) return std::nullopt;

@@ -226,6 +226,9 @@ void EpnPath::forget_segment(std::size_t i) {
   nodes_[i].segment_current = false;
   nodes_[i].clearance_current = false;
   nodes_[i].length_current = false;
+  // The turns at both its ends are between it and their other segments.
+  nodes_[i].turn_current = false;
+  if (i + 1 < nodes_.size()) nodes_[i + 1].turn_current = false;
   evaluated_ = false;
 }
 
@@ -240,6 +243,7 @@ void EpnPath::move_node(std::size_t i, geometry::Point point) {
 void EpnPath::insert_node(std::size_t i, geometry::Point point) {
   nodes_.insert(nodes_.begin() + static_cast<std::ptrdiff_t>(i), Node{point});
   forget_segment(i - 1);
+  nodes_[i + 1].turn_current = false;  // its node before is the new one
 }
 
 void EpnPath::erase_node(std::size_t i) {
@@ -345,6 +349,7 @@ void EpnPath::evaluate(const EpnEvaluator& evaluator) {
     node.point_current = true;
   }
   const EpnWeights& w = evaluator.weights();
+  if (feasible_) totals_.smoothness = measure_smoothness();
   cost_ = feasible_ ? w.distance * length() + w.smoothness * smoothness() + w.clearance * clearance()
                     : static_cast<double>(intersections()) + intersections_per_unfeasible_segment();
   evaluated_ = true;
@@ -356,12 +361,13 @@ double EpnPath::intersections_per_unfeasible_segment() const {
              : static_cast<double>(totals_.crossings) / static_cast<double>(totals_.unfeasible_segments);
 }
 
-double EpnPath::smoothness() const {
+double EpnPath::measure_smoothness() {
   // Over the corners, the path with repeated nodes merged: the last two met, a and b.
   // The node before c is b or b repeated, so the length of its segment is |bc|.
   double sharpest = 0;
   std::size_t corners = 0;
   geometry::Point a{}, b{};
+  std::size_t b_index = 0;  // the first node of b's run, whose node before is a
   double ab = 0;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const geometry::Point c = nodes_[i].point;
@@ -371,10 +377,20 @@ double EpnPath::smoothness() const {
     // far is passed without its angle.
     if (corners >= 2) {
       const double shorter = std::min(ab, bc);
-      if (!(4 / shorter <= sharpest)) sharpest = std::max(sharpest, turn_angle(a, b, c) / shorter);
+      if (!(4 / shorter <= sharpest)) {
+        // b not repeated: its turn is that of its node between its neighbours, kept.
+        Node& corner = nodes_[b_index];
+        if (b_index + 1 == i && !corner.turn_current) {
+          corner.turn = turn_angle(a, b, c);
+          corner.turn_current = true;
+        }
+        const double turn = b_index + 1 == i ? corner.turn : turn_angle(a, b, c);
+        sharpest = std::max(sharpest, turn / shorter);
+      }
     }
     a = b;
     b = c;
+    b_index = i;
     ab = bc;
     ++corners;
   }

@@ -133,19 +133,21 @@ class EpnEvaluator {
 class EpnPath {
  public:
   // A node and its feasibility state b, which the next evaluation brings up to date.
-  // The flags last, together: 48 bytes a node rather than 72 with them between the
+  // The flags last, together: 56 bytes a node rather than 80 with them between the
   // numbers, and operators copy paths every generation.
   struct Node {
     geometry::Point point;
     std::size_t crossings = 0;     // obstacle regions the segment to the next node crosses
     double clearance_penalty = 0;  // c_i of that segment, when it is free
     double length = 0;             // of that segment: eq. 2.1 sums them, smooth(p) divides by them
+    double turn = 0;               // turn_angle() at the node between its neighbours, once known
     bool point_free = true;
     bool crosses_static = false;  // one of the regions is static
     bool point_current = false;
     bool segment_current = false;
     bool clearance_current = false;
     bool length_current = false;
+    bool turn_current = false;
   };
 
   // The robot's position first, the goal last; at least those two.
@@ -196,12 +198,15 @@ class EpnPath {
   std::size_t intersections() const { return totals_.crossings; }  // μ
   double intersections_per_unfeasible_segment() const;             // η
   double length() const { return totals_.length; }                 // dist(p)
-  double smoothness() const;                                       // smooth(p)
+  double smoothness() const { return totals_.smoothness; }         // smooth(p), of a feasible path
   double clearance() const { return totals_.worst_clearance; }     // clear(p), of a feasible path
 
  private:
   EpnPath() = default;
   void forget_segment(std::size_t i);
+  // smooth(p), with the turns of the nodes whose neighbours have not moved kept from the
+  // evaluations before (atan2 is the dearest part of it).
+  double measure_smoothness();
 
   std::vector<Node> nodes_;
   bool evaluated_ = false;
@@ -211,6 +216,7 @@ class EpnPath {
   struct Totals {
     double length = 0;
     double worst_clearance = 0;  // the largest c_i
+    double smoothness = 0;       // of a feasible path
     std::size_t crossings = 0;
     std::size_t unfeasible_segments = 0;
   };

@@ -340,3 +340,46 @@ TEST_CASE("the evaluations' sums are made afresh after every edit", "[epn]") {
     CHECK(path.cost() == (path.feasible() ? length : static_cast<double>(crossings) + eta));
   }
 }
+
+// The same truth as above through edits of one path, which keeps the turns it measured:
+// moves, insertions and deletions on a coarse lattice make and undo repeats next to the
+// turns kept, and joining two paths puts kept turns beside new segments.
+TEST_CASE("smooth(p) stays the sharpest turn over its shorter segment through edits", "[epn]") {
+  const CollisionChecker known(Box{{0, 0}, {100, 100}}, 0);
+  const EpnEvaluator evaluator(known, length_only());
+  replan::Random random(29);
+  const auto lattice_point = [&] {
+    return Point{5 + 10 * static_cast<double>(random.below(4)), 5 + 10 * static_cast<double>(random.below(4))};
+  };
+  const auto from_scratch = [](const EpnPath& path) {
+    std::vector<Point> corners;
+    for (const Point p : path.points()) {
+      if (corners.empty() || corners.back() != p) corners.push_back(p);
+    }
+    double sharpest = 0;
+    for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
+      const double shorter = std::min(distance(corners[i - 1], corners[i]), distance(corners[i], corners[i + 1]));
+      sharpest = std::max(sharpest, turn_angle(corners[i - 1], corners[i], corners[i + 1]) / shorter);
+    }
+    return sharpest;
+  };
+  EpnPath path({lattice_point(), lattice_point(), lattice_point()});
+  EpnPath other({lattice_point(), lattice_point(), lattice_point(), lattice_point()});
+  other.evaluate(evaluator);
+  for (int edit = 0; edit < 2000; ++edit) {
+    const std::size_t choice = random.below(4);
+    if (choice == 0 && path.size() > 2) {
+      path.erase_node(1 + random.below(path.size() - 2));
+    } else if (choice == 1) {
+      path.move_node(random.below(path.size()), lattice_point());
+    } else if (choice == 2 || path.size() < 4) {
+      path.insert_node(1 + random.below(path.size() - 1), lattice_point());
+    } else {
+      path = EpnPath::joined(path, random.below(path.size() - 1), other, 1 + random.below(other.size() - 1));
+    }
+    if (path.size() > 12) path = EpnPath({path.point(0), path.point(path.size() - 1)});
+    path.evaluate(evaluator);
+    INFO("edit " << edit);
+    REQUIRE(path.smoothness() == from_scratch(path));
+  }
+}
