@@ -314,8 +314,9 @@ void EpnPath::forget_all() {
 
 void EpnPath::evaluate(const EpnEvaluator& evaluator) {
   const std::size_t last = nodes_.size() - 1;
-  feasible_ = true;
-  totals_ = {};
+  // In locals, which stay in registers: the nodes written in the loop might be them.
+  bool feasible = true;
+  Totals totals;
   for (std::size_t i = 0; i < last; ++i) {
     Node& node = nodes_[i];
     if (!node.length_current) {
@@ -333,13 +334,15 @@ void EpnPath::evaluate(const EpnEvaluator& evaluator) {
       node.clearance_current = node.crossings == 0;
       if (node.clearance_current) node.clearance_penalty = state.clearance_penalty;
     }
-    feasible_ = feasible_ && node.crossings == 0;
+    feasible = feasible && node.crossings == 0;
     // In the order of the segments, as eq. 2.1 and 2.2 take them.
-    totals_.length += node.length;
-    totals_.worst_clearance = std::max(totals_.worst_clearance, node.clearance_penalty);
-    totals_.crossings += node.crossings;
-    totals_.unfeasible_segments += node.crossings > 0 ? 1 : 0;
+    totals.length += node.length;
+    totals.worst_clearance = std::max(totals.worst_clearance, node.clearance_penalty);
+    totals.crossings += node.crossings;
+    totals.unfeasible_segments += node.crossings > 0 ? 1 : 0;
   }
+  feasible_ = feasible;
+  totals_ = totals;
   for (std::size_t i = 0; i <= last; ++i) {
     Node& node = nodes_[i];
     if (node.point_current) continue;
