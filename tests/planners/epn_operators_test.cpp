@@ -1,7 +1,9 @@
 #include "planners/epn/epn_operators.h"
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "geometry/collision/map_collision_checker.h"
 #include "support/exact_oracle.h"
@@ -260,4 +262,29 @@ TEST_CASE("repair pulls the segment around the block's corners, on either side",
   CHECK(over_count + under_count == 100);
   CHECK(over_count > 25);
   CHECK(under_count > 25);
+}
+
+// Two of five segments through the block, every node free, so that nothing is deleted: the
+// node goes into either unfeasible segment, as often into one as into the other.
+TEST_CASE("insert-delete picks its unfeasible segment uniformly among the unfeasible ones", "[epn]") {
+  Bench bench(room_with_block());
+  const std::vector<Point> points{{20, 100}, {60, 100}, {140, 100}, {140, 160}, {60, 40}, {20, 40}};
+  const EpnPath parent = evaluated(points, bench.known);
+  for (std::size_t i = 0; i + 1 < parent.size(); ++i) REQUIRE((parent.node(i).crossings > 0) == (i == 1 || i == 3));
+  std::array<int, 7> inserted_at{};
+  const int draws = 400;
+  for (int draw = 0; draw < draws; ++draw) {
+    const auto child = replan::planners::insert_delete(parent, bench.tools());
+    REQUIRE(child);
+    REQUIRE(child->size() == points.size() + 1);
+    for (std::size_t k = 1; k + 1 < child->size(); ++k) {
+      std::vector<Point> without = child->points();
+      without.erase(without.begin() + static_cast<std::ptrdiff_t>(k));
+      if (without == points) ++inserted_at[k];
+    }
+  }
+  // Node 2 starts the new half of segment 1, node 4 that of segment 3.
+  CHECK(inserted_at[2] + inserted_at[4] == draws);
+  CHECK(inserted_at[2] > draws / 2 - 50);
+  CHECK(inserted_at[4] > draws / 2 - 50);
 }
