@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
-#include <tuple>
 
 #include "geometry/exact/box_ops.h"
 #include "geometry/exact/segment_box.h"
@@ -54,14 +53,13 @@ double turn_angle(geometry::Point a, geometry::Point b, geometry::Point c) {
 
 std::vector<ObstacleRegion> EpnEvaluator::obstacle_regions(const geometry::Segment& segment, std::size_t limit) const {
   std::vector<ObstacleRegion> regions;
-  obstacle_regions(segment, limit, regions);
+  obstacle_regions(segment, distance(segment.source, segment.target), limit, regions);
   return regions;
 }
 
-void EpnEvaluator::obstacle_regions(const geometry::Segment& segment, std::size_t limit,
+void EpnEvaluator::obstacle_regions(const geometry::Segment& segment, double length, std::size_t limit,
                                     std::vector<ObstacleRegion>& regions) const {
   regions.clear();
-  const double length = distance(segment.source, segment.target);
   double resume = 0;         // where the walk goes on, as a parameter of `segment`
   double previous_exit = 0;  // where it left the last rectangle
   while (true) {
@@ -89,7 +87,7 @@ void EpnEvaluator::obstacle_regions(const geometry::Segment& segment, std::size_
   }
 }
 
-std::size_t EpnSegmentMemo::Hash::operator()(const geometry::Segment& segment) const {
+std::size_t EpnSegmentMemo::hash(const geometry::Segment& segment) {
   std::uint64_t hash = 0;
   for (const double coordinate : {segment.source.x, segment.source.y, segment.target.x, segment.target.y}) {
     // -0 and 0 are equal coordinates, so they hash alike.
@@ -100,37 +98,79 @@ std::size_t EpnSegmentMemo::Hash::operator()(const geometry::Segment& segment) c
   return static_cast<std::size_t>(hash);
 }
 
-std::pair<EpnSegmentMemo::Entry&, bool> EpnSegmentMemo::find_or_add(const geometry::Segment& segment) {
-  const auto [entry, added] = entries_.try_emplace(segment);
-  return {entry->second, added};
+void EpnSegmentMemo::clear() {
+  filled_ = 0;
+  if (++world_ != 0) return;
+  // After 2^32 - 1 worlds the numbers start again: every slot is emptied once.
+  for (Slot& slot : slots_) slot.world = 0;
+  world_ = 1;
 }
 
-std::pair<std::size_t, bool> EpnEvaluator::crossings(const geometry::Segment& segment) const {
-  EpnSegmentMemo::Entry* entry = nullptr;
-  if (memo_) {
-    const auto [known, added] = memo_->find_or_add(segment);
-    if (!added) return {known.crossings, known.crosses_static};
-    entry = &known;
+void EpnSegmentMemo::grow() {
+  std::vector<Slot> old(std::max<std::size_t>(2 * slots_.size(), 1024));
+  old.swap(slots_);
+  const std::size_t mask = slots_.size() - 1;
+  for (const Slot& slot : old) {
+    if (slot.world != world_) continue;
+    std::size_t i = hash(slot.segment) & mask;
+    while (slots_[i].world == world_) i = (i + 1) & mask;
+    slots_[i] = slot;
   }
-  obstacle_regions(segment, std::numeric_limits<std::size_t>::max(), regions_);
-  const bool crosses_static = std::any_of(regions_.begin(), regions_.end(),
-                                          [](const ObstacleRegion& region) { return region.static_obstacle; });
-  if (entry) *entry = {regions_.size(), crosses_static, std::nullopt};
-  return {regions_.size(), crosses_static};
 }
 
-double EpnEvaluator::clearance_penalty(const geometry::Segment& segment) const {
-  if (weights_.clearance == 0) return 0;
-  // A segment first met here is free: only free segments are measured.
-  EpnSegmentMemo::Entry* entry = memo_ ? &memo_->find_or_add(segment).first : nullptr;
-  if (entry && entry->clearance_penalty) return *entry->clearance_penalty;
-  const double penalty = measure_clearance_penalty(segment);
-  if (entry) entry->clearance_penalty = penalty;
-  return penalty;
+std::pair<EpnSegmentMemo::Entry&, bool> EpnSegmentMemo::find_or_add(const geometry::Segment& segment) {
+  if (2 * (filled_ + 1) > slots_.size()) grow();
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t i = hash(segment) & mask;; i = (i + 1) & mask) {
+    Slot& slot = slots_[i];
+    if (slot.world != world_) {
+      slot = Slot{segment, {}, world_};
+      ++filled_;
+      return {slot.entry, true};
+    }
+    if (slot.segment == segment) return {slot.entry, false};
+  }
 }
 
-double EpnEvaluator::measure_clearance_penalty(const geometry::Segment& segment) const {
-  const double length = distance(segment.source, segment.target);
+EpnEvaluator::SegmentState EpnEvaluator::segment_state(const geometry::Segment& segment, double length,
+                                                       bool known_free) const {
+  const bool measures_clearance = weights_.clearance != 0;
+  if (known_free && !measures_clearance) return {};
+  EpnSegmentMemo::Entry* entry = nullptr;
+  bool added = true;
+  if (memo_) {
+    const std::pair<EpnSegmentMemo::Entry&, bool> found = memo_->find_or_add(segment);
+    entry = &found.first;
+    added = found.second;
+  }
+  SegmentState state;
+  if (!known_free) {
+    if (added) {
+      obstacle_regions(segment, length, std::numeric_limits<std::size_t>::max(), regions_);
+      state.crossings = regions_.size();
+      state.crosses_static = std::any_of(regions_.begin(), regions_.end(),
+                                         [](const ObstacleRegion& region) { return region.static_obstacle; });
+      if (entry) {
+        entry->crossings = state.crossings;
+        entry->crosses_static = state.crosses_static;
+      }
+    } else {
+      state.crossings = entry->crossings;
+      state.crosses_static = entry->crosses_static;
+    }
+  }
+  // A segment first met as free is entered as free: only free segments are measured.
+  if (state.crossings > 0 || !measures_clearance) return state;
+  if (entry && entry->clearance_penalty) {
+    state.clearance_penalty = *entry->clearance_penalty;
+  } else {
+    state.clearance_penalty = measure_clearance_penalty(segment, length);
+    if (entry) entry->clearance_penalty = state.clearance_penalty;
+  }
+  return state;
+}
+
+double EpnEvaluator::measure_clearance_penalty(const geometry::Segment& segment, double length) const {
   // A segment of no length has no side; any direction will do.
   const double normal_x = length > 0 ? -(segment.target.y - segment.source.y) / length : 0;
   const double normal_y = length > 0 ? (segment.target.x - segment.source.x) / length : 1;
@@ -171,6 +211,7 @@ EpnPath EpnPath::copy_with_room(std::size_t extra) const {
   copy.evaluated_ = evaluated_;
   copy.feasible_ = feasible_;
   copy.cost_ = cost_;
+  copy.totals_ = totals_;
   return copy;
 }
 
@@ -185,6 +226,9 @@ void EpnPath::forget_segment(std::size_t i) {
   nodes_[i].segment_current = false;
   nodes_[i].clearance_current = false;
   nodes_[i].length_current = false;
+  // The turns at both its ends are between it and their other segments.
+  nodes_[i].turn_current = false;
+  if (i + 1 < nodes_.size()) nodes_[i + 1].turn_current = false;
   evaluated_ = false;
 }
 
@@ -199,6 +243,7 @@ void EpnPath::move_node(std::size_t i, geometry::Point point) {
 void EpnPath::insert_node(std::size_t i, geometry::Point point) {
   nodes_.insert(nodes_.begin() + static_cast<std::ptrdiff_t>(i), Node{point});
   forget_segment(i - 1);
+  nodes_[i + 1].turn_current = false;  // its node before is the new one
 }
 
 void EpnPath::erase_node(std::size_t i) {
@@ -214,39 +259,47 @@ void EpnPath::mark_segment_free(std::size_t i) {
 }
 
 bool EpnPath::forget_near(const std::vector<ChangedRegion>& regions) {
+  std::vector<const ChangedRegion*> near;
+  return forget_near(regions, near);
+}
+
+bool EpnPath::forget_near(const std::vector<ChangedRegion>& regions, std::vector<const ChangedRegion*>& near) {
   // Only the regions that reach the path's bounding box can reach a node or a segment.
   geometry::Box extent{nodes_.front().point, nodes_.front().point};
   for (const Node& node : nodes_) extent = joined_box(extent, {node.point, node.point});
-  std::vector<ChangedRegion> near;  // copies, so the loops below read one array
+  near.clear();
   for (const ChangedRegion& region : regions) {
-    if (geometry::overlaps(extent, region.box)) near.push_back(region);
+    if (geometry::overlaps(extent, region.box)) near.push_back(&region);
   }
   if (near.empty()) return false;
+  // By left edge, so that a segment's walk over them stops at the first beyond its right.
+  std::sort(near.begin(), near.end(),
+            [](const ChangedRegion* a, const ChangedRegion* b) { return a->box.min.x < b->box.min.x; });
   bool forgot = false;
-  // Node by node, each against every region near: a segment's bounding box is made once,
-  // and a state is forgotten at the first region that reaches it.
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    Node& node = nodes_[i];
-    for (const ChangedRegion& region : near) {
-      if (geometry::contains(region.box, node.point)) {
-        node.point_current = false;
-        forgot = true;
-        break;
-      }
-    }
-    if (i + 1 == nodes_.size()) break;
+  const std::size_t last = nodes_.size() - 1;
+  // Segment by segment, against the regions its bounding box reaches. A node inside a
+  // region is in the bounding box of its segments too (both boxes are closed), so each
+  // node is tested with its outgoing segment, and the goal with the last.
+  for (std::size_t i = 0; i < last; ++i) {
     const geometry::Segment here = segment(i);
     const geometry::Box bounds = geometry::bounding_box(here);
     // A segment through a static obstacle stays unfeasible whatever the moving ones do.
-    const bool only_appearing = node.segment_current && node.crosses_static;
-    for (const ChangedRegion& region : near) {
-      if (only_appearing && region.change == Change::moved) continue;
-      // The exact test only where the bounding box reaches the region: most of a path is
-      // far from any one change.
-      if (geometry::overlaps(bounds, region.box) && geometry::do_intersect(here, region.box)) {
+    const bool only_appearing = nodes_[i].segment_current && nodes_[i].crosses_static;
+    bool segment_forgotten = false;
+    for (const ChangedRegion* region : near) {
+      if (region->box.min.x > bounds.max.x) break;
+      if (!geometry::overlaps(bounds, region->box)) continue;
+      for (const std::size_t end : {i, i + 1}) {
+        if ((end == i || end == last) && geometry::contains(region->box, nodes_[end].point)) {
+          nodes_[end].point_current = false;
+          forgot = true;
+        }
+      }
+      if (segment_forgotten || (only_appearing && region->change == Change::moved)) continue;
+      if (geometry::do_intersect(here, region->box)) {
         forget_segment(i);
+        segment_forgotten = true;
         forgot = true;
-        break;
       }
     }
   }
@@ -261,24 +314,35 @@ void EpnPath::forget_all() {
 
 void EpnPath::evaluate(const EpnEvaluator& evaluator) {
   const std::size_t last = nodes_.size() - 1;
-  feasible_ = true;
+  // In locals, which stay in registers: the nodes written in the loop might be them.
+  bool feasible = true;
+  Totals totals;
   for (std::size_t i = 0; i < last; ++i) {
     Node& node = nodes_[i];
     if (!node.length_current) {
       node.length = distance(node.point, nodes_[i + 1].point);
       node.length_current = true;
     }
-    if (!node.segment_current) {
-      std::tie(node.crossings, node.crosses_static) = evaluator.crossings(segment(i));
-      node.segment_current = true;
-      node.clearance_current = false;
+    const bool known_free = node.segment_current && node.crossings == 0;
+    if (!node.segment_current || (known_free && !node.clearance_current)) {
+      const EpnEvaluator::SegmentState state = evaluator.segment_state(segment(i), node.length, known_free);
+      if (!node.segment_current) {
+        node.crossings = state.crossings;
+        node.crosses_static = state.crosses_static;
+        node.segment_current = true;
+      }
+      node.clearance_current = node.crossings == 0;
+      if (node.clearance_current) node.clearance_penalty = state.clearance_penalty;
     }
-    if (node.crossings == 0 && !node.clearance_current) {
-      node.clearance_penalty = evaluator.clearance_penalty(segment(i));
-      node.clearance_current = true;
-    }
-    feasible_ = feasible_ && node.crossings == 0;
+    feasible = feasible && node.crossings == 0;
+    // In the order of the segments, as eq. 2.1 and 2.2 take them.
+    totals.length += node.length;
+    totals.worst_clearance = std::max(totals.worst_clearance, node.clearance_penalty);
+    totals.crossings += node.crossings;
+    totals.unfeasible_segments += node.crossings > 0 ? 1 : 0;
   }
+  feasible_ = feasible;
+  totals_ = totals;
   for (std::size_t i = 0; i <= last; ++i) {
     Node& node = nodes_[i];
     if (node.point_current) continue;
@@ -288,35 +352,25 @@ void EpnPath::evaluate(const EpnEvaluator& evaluator) {
     node.point_current = true;
   }
   const EpnWeights& w = evaluator.weights();
+  if (feasible_) totals_.smoothness = measure_smoothness();
   cost_ = feasible_ ? w.distance * length() + w.smoothness * smoothness() + w.clearance * clearance()
                     : static_cast<double>(intersections()) + intersections_per_unfeasible_segment();
   evaluated_ = true;
 }
 
-std::size_t EpnPath::intersections() const {
-  std::size_t total = 0;
-  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) total += nodes_[i].crossings;
-  return total;
-}
-
 double EpnPath::intersections_per_unfeasible_segment() const {
-  std::size_t unfeasible = 0;
-  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) unfeasible += nodes_[i].crossings > 0 ? 1 : 0;
-  return unfeasible == 0 ? 0 : static_cast<double>(intersections()) / static_cast<double>(unfeasible);
+  return totals_.unfeasible_segments == 0
+             ? 0
+             : static_cast<double>(totals_.crossings) / static_cast<double>(totals_.unfeasible_segments);
 }
 
-double EpnPath::length() const {
-  double total = 0;
-  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) total += nodes_[i].length;
-  return total;
-}
-
-double EpnPath::smoothness() const {
+double EpnPath::measure_smoothness() {
   // Over the corners, the path with repeated nodes merged: the last two met, a and b.
   // The node before c is b or b repeated, so the length of its segment is |bc|.
   double sharpest = 0;
   std::size_t corners = 0;
   geometry::Point a{}, b{};
+  std::size_t b_index = 0;  // the first node of b's run, whose node before is a
   double ab = 0;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const geometry::Point c = nodes_[i].point;
@@ -326,20 +380,24 @@ double EpnPath::smoothness() const {
     // far is passed without its angle.
     if (corners >= 2) {
       const double shorter = std::min(ab, bc);
-      if (!(4 / shorter <= sharpest)) sharpest = std::max(sharpest, turn_angle(a, b, c) / shorter);
+      if (!(4 / shorter <= sharpest)) {
+        // b not repeated: its turn is that of its node between its neighbours, kept.
+        Node& corner = nodes_[b_index];
+        if (b_index + 1 == i && !corner.turn_current) {
+          corner.turn = turn_angle(a, b, c);
+          corner.turn_current = true;
+        }
+        const double turn = b_index + 1 == i ? corner.turn : turn_angle(a, b, c);
+        sharpest = std::max(sharpest, turn / shorter);
+      }
     }
     a = b;
     b = c;
+    b_index = i;
     ab = bc;
     ++corners;
   }
   return sharpest;
-}
-
-double EpnPath::clearance() const {
-  double worst = 0;
-  for (std::size_t i = 0; i + 1 < nodes_.size(); ++i) worst = std::max(worst, nodes_[i].clearance_penalty);
-  return worst;
 }
 
 }  // namespace replan::planners

@@ -26,10 +26,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
-#include <memory_resource>
 #include <optional>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -66,18 +65,26 @@ class EpnSegmentMemo {
   };
 
   // The segment's entry, and whether it is new (as default-constructed, to be filled in).
+  // The reference holds until the next call.
   std::pair<Entry&, bool> find_or_add(const geometry::Segment& segment);
-  // The world changed.
-  void clear() { entries_.clear(); }
+  // The world changed. No slot is touched: the slots of earlier worlds count as empty.
+  void clear();
 
  private:
-  struct Hash {
-    std::size_t operator()(const geometry::Segment& segment) const;
+  struct Slot {
+    geometry::Segment segment;
+    Entry entry;
+    std::uint32_t world = 0;  // the world it was filled in; 0: never
   };
-  // Every tick fills the memo afresh: the pool keeps the entries' memory from one tick to
-  // the next instead of returning it to the heap.
-  std::pmr::unsynchronized_pool_resource pool_;
-  std::pmr::unordered_map<geometry::Segment, Entry, Hash> entries_{&pool_};
+  static std::size_t hash(const geometry::Segment& segment);
+  // Twice the slots, the entries of this world moved over.
+  void grow();
+
+  // Open addressing with linear probing, a power of two long and at most half full: a
+  // lookup reads one or two slots in a row, where a node map chases a pointer per entry.
+  std::vector<Slot> slots_;
+  std::size_t filled_ = 0;   // slots of this world
+  std::uint32_t world_ = 1;  // the current world's number
 };
 
 // The questions an evaluation or an operator asks of the known world, all counted; with a
@@ -93,13 +100,15 @@ class EpnEvaluator {
   // check per rectangle met, plus one if the segment's rest is free. Empty iff free.
   std::vector<ObstacleRegion> obstacle_regions(const geometry::Segment& segment,
                                                std::size_t limit = std::numeric_limits<std::size_t>::max()) const;
-  // The same, into `regions` (cleared first).
-  void obstacle_regions(const geometry::Segment& segment, std::size_t limit,
-                        std::vector<ObstacleRegion>& regions) const;
-  // The segment's count of obstacle regions, and whether one is static.
-  std::pair<std::size_t, bool> crossings(const geometry::Segment& segment) const;
-  // Xiao's c_i of a free segment; no check when clearance has no weight.
-  double clearance_penalty(const geometry::Segment& segment) const;
+  // What evaluating a segment of `length` needs: its obstacle regions' count and whether
+  // one is static (unless `known_free`: an operator checked it), and when it is free, Xiao's
+  // c_i (no check when clearance has no weight). One memo lookup for both.
+  struct SegmentState {
+    std::size_t crossings = 0;
+    bool crosses_static = false;
+    double clearance_penalty = 0;
+  };
+  SegmentState segment_state(const geometry::Segment& segment, double length, bool known_free) const;
   bool is_free(geometry::Point point) const { return known_.is_free(point); }
   bool is_free(const geometry::Segment& segment) const { return known_.is_free(segment); }
 
@@ -107,30 +116,38 @@ class EpnEvaluator {
   const EpnWeights& weights() const { return weights_; }
 
  private:
-  double measure_clearance_penalty(const geometry::Segment& segment) const;
+  // The same, into `regions` (cleared first); `length` is the segment's, as distance()
+  // gives it, which evaluation has already.
+  void obstacle_regions(const geometry::Segment& segment, double length, std::size_t limit,
+                        std::vector<ObstacleRegion>& regions) const;
+  double measure_clearance_penalty(const geometry::Segment& segment, double length) const;
 
   const geometry::CollisionChecker& known_;
   EpnWeights weights_;
   EpnSegmentMemo* memo_;
   const EpnObstacleBoxes* boxes_;
-  // crossings() reuses its capacity rather than allocating for every segment it walks.
+  // segment_state() reuses its capacity rather than allocating for every segment it walks.
   mutable std::vector<ObstacleRegion> regions_;
 };
 
 class EpnPath {
  public:
   // A node and its feasibility state b, which the next evaluation brings up to date.
+  // The flags last, together: 56 bytes a node rather than 80 with them between the
+  // numbers, and operators copy paths every generation.
   struct Node {
     geometry::Point point;
-    bool point_free = true;
     std::size_t crossings = 0;     // obstacle regions the segment to the next node crosses
-    bool crosses_static = false;   // one of them is static
     double clearance_penalty = 0;  // c_i of that segment, when it is free
     double length = 0;             // of that segment: eq. 2.1 sums them, smooth(p) divides by them
+    double turn = 0;               // turn_angle() at the node between its neighbours, once known
+    bool point_free = true;
+    bool crosses_static = false;  // one of the regions is static
     bool point_current = false;
     bool segment_current = false;
     bool clearance_current = false;
     bool length_current = false;
+    bool turn_current = false;
   };
 
   // The robot's position first, the goal last; at least those two.
@@ -165,6 +182,9 @@ class EpnPath {
   // Forgets the states that obstacles appearing or moving inside the regions may have
   // changed; no check. True if it forgot any.
   bool forget_near(const std::vector<ChangedRegion>& regions);
+  // The same, with `near` for the regions near the path: its capacity is kept from one
+  // call to the next.
+  bool forget_near(const std::vector<ChangedRegion>& regions, std::vector<const ChangedRegion*>& near);
   void forget_all();
 
   // Brings every state up to date with the evaluator's world, then both evaluations.
@@ -175,20 +195,32 @@ class EpnPath {
   bool feasible() const { return feasible_; }
   // eq. 2.1 when feasible, eq. 2.2 otherwise; smaller is better in both.
   double cost() const { return cost_; }
-  std::size_t intersections() const;                    // μ
-  double intersections_per_unfeasible_segment() const;  // η
-  double length() const;                                // dist(p)
-  double smoothness() const;                            // smooth(p)
-  double clearance() const;                             // clear(p), of a feasible path
+  std::size_t intersections() const { return totals_.crossings; }  // μ
+  double intersections_per_unfeasible_segment() const;             // η
+  double length() const { return totals_.length; }                 // dist(p)
+  double smoothness() const { return totals_.smoothness; }         // smooth(p), of a feasible path
+  double clearance() const { return totals_.worst_clearance; }     // clear(p), of a feasible path
 
  private:
   EpnPath() = default;
   void forget_segment(std::size_t i);
+  // smooth(p), with the turns of the nodes whose neighbours have not moved kept from the
+  // evaluations before (atan2 is the dearest part of it).
+  double measure_smoothness();
 
   std::vector<Node> nodes_;
   bool evaluated_ = false;
   bool feasible_ = false;
   double cost_ = 0;
+  // What evaluate() summed over the segments as it went, for both evaluations.
+  struct Totals {
+    double length = 0;
+    double worst_clearance = 0;  // the largest c_i
+    double smoothness = 0;       // of a feasible path
+    std::size_t crossings = 0;
+    std::size_t unfeasible_segments = 0;
+  };
+  Totals totals_;
 };
 
 // The smallest box holding both.
