@@ -72,14 +72,27 @@ void file_in_order(std::vector<std::uint32_t>& order, const std::vector<IndexedB
 
 StaticObstacleIndex::StaticObstacleIndex(const Box& domain, double cell_size)
     : grid_(domain, cell_size),
-      rows_(static_cast<std::size_t>(grid_.rows()),
-            Row{{}, {}, std::vector<std::uint32_t>(static_cast<std::size_t>(grid_.columns()) + 1, 0), {}, {}}) {}
+      storage_(std::make_shared<Storage>(Storage{
+          {},
+          std::vector<Row>(
+              static_cast<std::size_t>(grid_.rows()),
+              Row{{}, {}, std::vector<std::uint32_t>(static_cast<std::size_t>(grid_.columns()) + 1, 0), {}, {}})})),
+      rows_(storage_->rows.data()) {}
+
+StaticObstacleIndex::Storage& StaticObstacleIndex::unshared_storage() {
+  if (storage_.use_count() > 1) {
+    storage_ = std::make_shared<Storage>(*storage_);
+    rows_ = storage_->rows.data();
+  }
+  return *storage_;
+}
 
 void StaticObstacleIndex::insert(ObstacleId id, const Box& box) {
-  boxes_.push_back({box, id});
+  Storage& storage = unshared_storage();
+  storage.boxes.push_back({box, id});
   const CellRange range = grid_.cells_of(box);
   for (int r = range.first_row; r <= range.last_row; ++r) {
-    Row& row = rows_[static_cast<std::size_t>(r)];
+    Row& row = storage.rows[static_cast<std::size_t>(r)];
     for (int column = range.first_column; column <= range.last_column; ++column) {
       // Last in its cell: the later cells' runs shift up by one.
       const auto cell_end = row.column_starts.begin() + column + 1;

@@ -2,9 +2,14 @@
 // The grid (geometry/collision/uniform_grid.h) culls exactly; every candidate is then
 // decided by the exact test of geometry/exact/exact_segment_box.h. Obstacles can be
 // inserted at any time (revealed hidden obstacles) without a rebuild.
+//
+// Copies are O(1): they share the boxes and their filing until one of them inserts, which
+// then copies them for itself first. A run copies the world's index for each of its
+// checkers and inserts only into the robot's own.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -25,10 +30,14 @@ class StaticObstacleIndex {
   // `domain` is the region the grid spans; anything beyond it is filed in the edge cells,
   // which stays correct, only slower.
   StaticObstacleIndex(const Box& domain, double cell_size);
+  // Copies share the storage. Declared, they leave no implicit move: a move copies too, so
+  // the index moved from stays whole.
+  StaticObstacleIndex(const StaticObstacleIndex&) = default;
+  StaticObstacleIndex& operator=(const StaticObstacleIndex&) = default;
 
   void insert(ObstacleId id, const Box& box);
-  std::size_t size() const { return boxes_.size(); }
-  const std::vector<IndexedBox>& boxes() const { return boxes_; }
+  std::size_t size() const { return storage_->boxes.size(); }
+  const std::vector<IndexedBox>& boxes() const { return storage_->boxes; }
 
   // The queries add the cells they read and the rectangles they test to `work`.
   bool is_free(Point p, CollisionWork& work) const;
@@ -65,6 +74,10 @@ class StaticObstacleIndex {
     // down (or up) a cell can stop at the first box that starts too far on.
     std::vector<std::uint32_t> by_min_y, by_max_y_falling;
   };
+  struct Storage {
+    std::vector<IndexedBox> boxes;
+    std::vector<Row> rows;
+  };
   enum Reach : std::uint8_t { lesser_column = 1, greater_column = 2, lesser_row = 4, greater_row = 8 };
 
   // Offers the row's boxes to `meets(const Box&)` in the order walk() visits them, until
@@ -74,9 +87,14 @@ class StaticObstacleIndex {
   template <class Meets>
   std::uint32_t row_hit(const RowWalk& walk, Meets&& meets, std::uint64_t& cells, std::uint64_t& tested) const;
 
+  // The storage to insert into, copied first if another index shares it.
+  Storage& unshared_storage();
+
   UniformGrid grid_;
-  std::vector<IndexedBox> boxes_;
-  std::vector<Row> rows_;
+  std::shared_ptr<Storage> storage_;  // never null; shared storage is never written
+  // storage_->rows.data(), so that a query reaches a row in one load as through a vector:
+  // the row count is fixed, so the rows never move while storage_ holds them.
+  const Row* rows_;
 };
 
 template <class Visitor, class CellDone>

@@ -238,3 +238,121 @@ TEST_CASE("a floating-point slab test errs on grazing segments where the exact t
   CHECK(slab_wrong > 0);
   WARN("floating slab test wrong on " << slab_wrong << " of 20000 grazing segments");
 }
+
+namespace {
+
+// What a checker answers and counts over a fixed set of queries, to compare checkers by.
+struct Answers {
+  std::vector<bool> free;
+  std::vector<ObstacleId> first_obstacle;
+  std::vector<double> first_parameter;
+  std::uint64_t collision_checks = 0;
+  CollisionWork work;
+  bool operator==(const Answers& other) const {
+    return free == other.free && first_obstacle == other.first_obstacle && first_parameter == other.first_parameter &&
+           collision_checks == other.collision_checks && work.cells_walked == other.work.cells_walked &&
+           work.static_rectangles_tested == other.work.static_rectangles_tested &&
+           work.moving_rectangles_tested == other.work.moving_rectangles_tested;
+  }
+};
+
+// Counts from zero on a copy, so that the original's are left as they were.
+Answers answers_of(CollisionChecker checker, const std::vector<Segment>& queries) {
+  checker.reset_collision_checks();
+  Answers answers;
+  for (const Segment& s : queries) {
+    answers.free.push_back(checker.is_free(s.source));
+    answers.free.push_back(checker.is_free(s));
+    const auto contact = checker.first_contact(s);
+    answers.first_obstacle.push_back(contact ? contact->obstacle : replan::geometry::map_boundary_id - 1);
+    answers.first_parameter.push_back(contact ? contact->parameter : -1);
+  }
+  answers.collision_checks = checker.collision_checks();
+  answers.work = checker.collision_work();
+  return answers;
+}
+
+CollisionChecker checker_of(const Map& map, std::size_t first, std::size_t end) {
+  CollisionChecker checker(map.bounds, map.robot_half_size);
+  for (std::size_t i = first; i < end; ++i) checker.add_static(map.obstacles[i]);
+  return checker;
+}
+
+}  // namespace
+
+// Copies share the static index until one of them inserts; every checker must still answer
+// as one built from scratch with the same obstacles.
+TEST_CASE("a copied checker answers as the original and a fresh build; inserting into either leaves the other",
+          "[collision][copy]") {
+  const Map map = random_map(21, 600, 2, 1);
+  const std::size_t half = map.obstacles.size() / 2;
+  const CollisionChecker all = checker_of(map, 0, map.obstacles.size());
+  replan::testing::SegmentCases cases({{-10, -10}, {810, 610}}, inflated_boxes(all), 9);
+  std::vector<Segment> queries;
+  for (int i = 0; i < 3000; ++i) queries.push_back(cases.next());
+  const Answers first_half = answers_of(checker_of(map, 0, half), queries);
+  const Answers both_halves = answers_of(all, queries);
+  REQUIRE_FALSE(first_half == both_halves);
+
+  SECTION("a copy, then inserting into the copy") {
+    const CollisionChecker original = checker_of(map, 0, half);
+    CollisionChecker copy = original;
+    CHECK(answers_of(copy, queries) == first_half);
+    for (std::size_t i = half; i < map.obstacles.size(); ++i) copy.add_static(map.obstacles[i]);
+    CHECK(answers_of(copy, queries) == both_halves);
+    CHECK(copy.static_obstacles().size() == map.obstacles.size());
+    CHECK(answers_of(original, queries) == first_half);
+    CHECK(original.static_obstacles().size() == half);
+  }
+  SECTION("a copy, then inserting into the original") {
+    CollisionChecker original = checker_of(map, 0, half);
+    const CollisionChecker copy = original;
+    for (std::size_t i = half; i < map.obstacles.size(); ++i) original.add_static(map.obstacles[i]);
+    CHECK(answers_of(original, queries) == both_halves);
+    CHECK(answers_of(copy, queries) == first_half);
+    CHECK(copy.static_obstacles().size() == half);
+  }
+  SECTION("an assigned copy, then inserting into each, and a copy of a copy") {
+    CollisionChecker original = checker_of(map, 0, half);
+    CollisionChecker assigned = all;
+    assigned = original;
+    const CollisionChecker copy_of_copy = assigned;
+    for (std::size_t i = half; i < map.obstacles.size(); ++i) {
+      assigned.add_static(map.obstacles[i]);
+      original.add_static(map.obstacles[i]);
+    }
+    CHECK(answers_of(assigned, queries) == both_halves);
+    CHECK(answers_of(original, queries) == both_halves);
+    CHECK(answers_of(copy_of_copy, queries) == first_half);
+  }
+}
+
+TEST_CASE("a copy starts with the original's counts and counts apart from it", "[collision][copy]") {
+  const CollisionChecker original = unit_world();
+  original.is_free(Point{1, 1});
+  original.is_free(Segment{{1, 1}, {30, 30}});
+  const CollisionWork before = original.collision_work();
+  const CollisionChecker copy = original;
+  CHECK(copy.collision_checks() == 2);
+  CHECK(copy.collision_work().cells_walked == before.cells_walked);
+  CHECK(copy.collision_work().static_rectangles_tested == before.static_rectangles_tested);
+  copy.first_contact(Segment{{1, 1}, {30, 30}});
+  CHECK(copy.collision_checks() == 3);
+  CHECK(original.collision_checks() == 2);
+  CHECK(original.collision_work().cells_walked == before.cells_walked);
+  CHECK(original.collision_work().static_rectangles_tested == before.static_rectangles_tested);
+}
+
+TEST_CASE("a moved-from static index still answers, as its copies share storage", "[collision][copy]") {
+  StaticObstacleIndex index({{0, 0}, {100, 100}}, 10);
+  index.insert(1, {{10, 10}, {20, 20}});
+  const StaticObstacleIndex moved = std::move(index);
+  CollisionWork work;
+  CHECK(moved.size() == 1);
+  CHECK(index.size() == 1);  // NOLINT(bugprone-use-after-move): the point of the test
+  CHECK_FALSE(index.is_free(Point{15, 15}, work));
+  index.insert(2, {{50, 50}, {60, 60}});
+  CHECK(moved.size() == 1);
+  CHECK(moved.is_free(Point{55, 55}, work));
+  CHECK_FALSE(index.is_free(Point{55, 55}, work));
+}
