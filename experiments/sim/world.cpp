@@ -134,10 +134,31 @@ void World::sense() {
 double World::clearance() const {
   const geometry::Box robot = square_around(robot_, robot_half_size_);
   double least = std::numeric_limits<double>::infinity();
-  for (const geometry::Obstacle& obstacle : map_.obstacles)
-    least = std::min(least, distance_between(robot, obstacle.box));
   for (std::size_t i = 0; i < motion_.size(); ++i)
     least = std::min(least, distance_between(robot, motion_.footprint(i)));
+  return least_static_distance(robot, least);
+}
+
+// A box whose distance from `robot`, as computed, is at most d meets the robot grown by
+// reach_beyond(d), far past d for the rounding of the distance and of the growing; so once
+// the cells read cover the robot grown so for the least distance found, no obstacle filed
+// elsewhere comes nearer. Growing until that holds reads a few cells on a dense map; where
+// the reach would span the map, reading every obstacle costs no more.
+double World::least_static_distance(const geometry::Box& robot, double least) const {
+  const double scale =
+      std::max({std::abs(robot.min.x), std::abs(robot.min.y), std::abs(robot.max.x), std::abs(robot.max.y)});
+  const auto reach_beyond = [scale](double distance) { return distance + (distance + scale) * 0x1p-20; };
+  const geometry::StaticObstacleIndex& index = true_static_.static_obstacles();
+  const double map_span = std::max(map_.bounds.width(), map_.bounds.height());
+  for (double reach = std::min(reach_beyond(least), index.cell_size()); reach < map_span;) {
+    index.visit_overlapping(geometry::inflate(robot, reach), [&](const geometry::IndexedBox& candidate) {
+      least = std::min(least, distance_between(robot, map_.obstacles[candidate.id].box));
+    });
+    if (reach_beyond(least) <= reach) return least;
+    reach = std::isfinite(least) ? reach_beyond(least) : 4 * reach;
+  }
+  for (const geometry::Obstacle& obstacle : map_.obstacles)
+    least = std::min(least, distance_between(robot, obstacle.box));
   return least;
 }
 

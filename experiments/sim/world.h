@@ -70,6 +70,8 @@ class World {
   void sense();
   void record_contacts(const RobotMotion& robot_motion, const std::vector<geometry::Box>& moving_before);
   double clearance() const;
+  // The least of `least` and the distances from `robot` to the map's obstacles.
+  double least_static_distance(const geometry::Box& robot, double least) const;
 
   geometry::Map map_;
   double robot_half_size_;

@@ -38,12 +38,18 @@ class StaticObstacleIndex {
   void insert(ObstacleId id, const Box& box);
   std::size_t size() const { return storage_->boxes.size(); }
   const std::vector<IndexedBox>& boxes() const { return storage_->boxes; }
+  double cell_size() const { return grid_.cell_size(); }
 
   // The queries add the cells they read and the rectangles they test to `work`.
   bool is_free(Point p, CollisionWork& work) const;
   bool is_free(const Segment& s, CollisionWork& work) const;
   // The box met first going from the source: least entry parameter, ties to the least id.
   std::optional<Contact> first_contact(const Segment& s, CollisionWork& work) const;
+
+  // Calls `visit(const IndexedBox&)` for every box filed in a cell that `region` overlaps,
+  // a box possibly more than once: among them every box that meets `region`.
+  template <class Visitor>
+  void visit_overlapping(const Box& region, Visitor&& visit) const;
 
   // Calls `visit(const IndexedBox&)` for every box filed in a cell the segment may cross,
   // a box possibly more than once, until `visit` returns true. Returns whether it stopped.
@@ -96,6 +102,19 @@ class StaticObstacleIndex {
   // the row count is fixed, so the rows never move while storage_ holds them.
   const Row* rows_;
 };
+
+template <class Visitor>
+void StaticObstacleIndex::visit_overlapping(const Box& region, Visitor&& visit) const {
+  // A box is filed under every cell of its extent, by the same monotone mapping.
+  const CellRange range = grid_.cells_of(region);
+  for (int r = range.first_row; r <= range.last_row; ++r) {
+    const Row& row = rows_[static_cast<std::size_t>(r)];
+    const std::uint32_t end = row.column_starts[static_cast<std::size_t>(range.last_column) + 1];
+    for (std::uint32_t i = row.column_starts[static_cast<std::size_t>(range.first_column)]; i < end; ++i) {
+      visit(row.entries[i]);
+    }
+  }
+}
 
 template <class Visitor, class CellDone>
 bool StaticObstacleIndex::walk_candidates(const Segment& s, Visitor&& visit, CellDone&& cell_done) const {

@@ -84,6 +84,7 @@ class UniformGrid {
     return std::min(later_rows_bound, later_columns_bound);
   }
 
+  double cell_size() const { return cell_size_; }
   int columns() const { return columns_; }
   int rows() const { return rows_; }
 
