@@ -8,8 +8,7 @@
 
 namespace replan::geometry {
 
-MovingObstacleSet::MovingObstacleSet(const Box& domain, double cell_size)
-    : grid_(domain, cell_size), cells_(grid_.cell_count()) {}
+MovingObstacleSet::MovingObstacleSet(const Box& domain, double cell_size) : grid_(domain, cell_size) {}
 
 void MovingObstacleSet::file(std::uint32_t slot) {
   filed_under_[slot] = grid_.cells_of(boxes_[slot].box);
@@ -28,6 +27,7 @@ void MovingObstacleSet::set(ObstacleId id, const Box& box) {
   const auto [found, inserted] = slot_of_.try_emplace(id, static_cast<std::uint32_t>(boxes_.size()));
   const std::uint32_t slot = found->second;
   if (inserted) {
+    if (cells_.empty()) cells_.resize(grid_.cell_count());
     boxes_.push_back({box, id});
     filed_under_.emplace_back();
     file(slot);
@@ -56,6 +56,7 @@ void MovingObstacleSet::erase(ObstacleId id) {
 
 bool MovingObstacleSet::is_free(Point p, CollisionWork& work) const {
   ++work.cells_walked;
+  if (cells_.empty()) return true;
   for (const std::uint32_t slot : cells_[grid_.cell_index(p)]) {
     ++work.moving_rectangles_tested;
     if (contains(boxes_[slot].box, p)) return false;

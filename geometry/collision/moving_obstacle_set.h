@@ -40,8 +40,10 @@ class MovingObstacleSet {
 
   UniformGrid grid_;
   std::vector<IndexedBox> boxes_;
-  std::vector<CellRange> filed_under_;             // per slot
-  std::vector<std::vector<std::uint32_t>> cells_;  // slots
+  std::vector<CellRange> filed_under_;  // per slot
+  // Slots by cell; made at the first obstacle set, so that a checker of static obstacles
+  // only, copied for each run, copies no cells.
+  std::vector<std::vector<std::uint32_t>> cells_;
   std::unordered_map<ObstacleId, std::uint32_t> slot_of_;
 };
 

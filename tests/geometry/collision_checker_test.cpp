@@ -356,3 +356,16 @@ TEST_CASE("a moved-from static index still answers, as its copies share storage"
   CHECK(moved.is_free(Point{55, 55}, work));
   CHECK_FALSE(index.is_free(Point{55, 55}, work));
 }
+
+TEST_CASE("moving obstacles set in a copy stay out of the original, which counts its moving grid's cell still",
+          "[collision][copy]") {
+  const CollisionChecker original = unit_world();
+  CollisionChecker copy = original;
+  copy.set_moving(9, {{50, 50}, {52, 52}});
+  CHECK_FALSE(copy.is_free(Point{51, 51}));
+  CHECK(original.is_free(Point{51, 51}));
+  // One cell of the static grid and one of the moving grid, which holds no obstacle yet.
+  CHECK(original.collision_work().cells_walked == 2);
+  CHECK(original.collision_work().moving_rectangles_tested == 0);
+  CHECK(copy.collision_work().moving_rectangles_tested == 1);
+}
