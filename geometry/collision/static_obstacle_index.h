@@ -2,9 +2,14 @@
 // The grid (geometry/collision/uniform_grid.h) culls exactly; every candidate is then
 // decided by the exact test of geometry/exact/exact_segment_box.h. Obstacles can be
 // inserted at any time (revealed hidden obstacles) without a rebuild.
+//
+// Copies are O(1): they share the boxes and their filing until one of them inserts, which
+// then copies them for itself first. A run copies the world's index for each of its
+// checkers and inserts only into the robot's own.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -25,16 +30,26 @@ class StaticObstacleIndex {
   // `domain` is the region the grid spans; anything beyond it is filed in the edge cells,
   // which stays correct, only slower.
   StaticObstacleIndex(const Box& domain, double cell_size);
+  // Copies share the storage. Declared, they leave no implicit move: a move copies too, so
+  // the index moved from stays whole.
+  StaticObstacleIndex(const StaticObstacleIndex&) = default;
+  StaticObstacleIndex& operator=(const StaticObstacleIndex&) = default;
 
   void insert(ObstacleId id, const Box& box);
-  std::size_t size() const { return boxes_.size(); }
-  const std::vector<IndexedBox>& boxes() const { return boxes_; }
+  std::size_t size() const { return storage_->boxes.size(); }
+  const std::vector<IndexedBox>& boxes() const { return storage_->boxes; }
+  double cell_size() const { return grid_.cell_size(); }
 
   // The queries add the cells they read and the rectangles they test to `work`.
   bool is_free(Point p, CollisionWork& work) const;
   bool is_free(const Segment& s, CollisionWork& work) const;
   // The box met first going from the source: least entry parameter, ties to the least id.
   std::optional<Contact> first_contact(const Segment& s, CollisionWork& work) const;
+
+  // Calls `visit(const IndexedBox&)` for every box filed in a cell that `region` overlaps,
+  // a box possibly more than once: among them every box that meets `region`.
+  template <class Visitor>
+  void visit_overlapping(const Box& region, Visitor&& visit) const;
 
   // Calls `visit(const IndexedBox&)` for every box filed in a cell the segment may cross,
   // a box possibly more than once, until `visit` returns true. Returns whether it stopped.
@@ -65,6 +80,10 @@ class StaticObstacleIndex {
     // down (or up) a cell can stop at the first box that starts too far on.
     std::vector<std::uint32_t> by_min_y, by_max_y_falling;
   };
+  struct Storage {
+    std::vector<IndexedBox> boxes;
+    std::vector<Row> rows;
+  };
   enum Reach : std::uint8_t { lesser_column = 1, greater_column = 2, lesser_row = 4, greater_row = 8 };
 
   // Offers the row's boxes to `meets(const Box&)` in the order walk() visits them, until
@@ -74,10 +93,28 @@ class StaticObstacleIndex {
   template <class Meets>
   std::uint32_t row_hit(const RowWalk& walk, Meets&& meets, std::uint64_t& cells, std::uint64_t& tested) const;
 
+  // The storage to insert into, copied first if another index shares it.
+  Storage& unshared_storage();
+
   UniformGrid grid_;
-  std::vector<IndexedBox> boxes_;
-  std::vector<Row> rows_;
+  std::shared_ptr<Storage> storage_;  // never null; shared storage is never written
+  // storage_->rows.data(), so that a query reaches a row in one load as through a vector:
+  // the row count is fixed, so the rows never move while storage_ holds them.
+  const Row* rows_;
 };
+
+template <class Visitor>
+void StaticObstacleIndex::visit_overlapping(const Box& region, Visitor&& visit) const {
+  // A box is filed under every cell of its extent, by the same monotone mapping.
+  const CellRange range = grid_.cells_of(region);
+  for (int r = range.first_row; r <= range.last_row; ++r) {
+    const Row& row = rows_[static_cast<std::size_t>(r)];
+    const std::uint32_t end = row.column_starts[static_cast<std::size_t>(range.last_column) + 1];
+    for (std::uint32_t i = row.column_starts[static_cast<std::size_t>(range.first_column)]; i < end; ++i) {
+      visit(row.entries[i]);
+    }
+  }
+}
 
 template <class Visitor, class CellDone>
 bool StaticObstacleIndex::walk_candidates(const Segment& s, Visitor&& visit, CellDone&& cell_done) const {
