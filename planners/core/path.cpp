@@ -2,11 +2,13 @@
 
 namespace replan::planners {
 
-double Path::length() const {
+double polyline_length(std::span<const geometry::Point> points) {
   double total = 0;
-  for (std::size_t i = 1; i < waypoints_.size(); ++i) total += distance(waypoints_[i - 1], waypoints_[i]);
+  for (std::size_t i = 1; i < points.size(); ++i) total += distance(points[i - 1], points[i]);
   return total;
 }
+
+double Path::length() const { return polyline_length(waypoints_); }
 
 std::vector<geometry::Point> Path::advance(double remaining) {
   if (waypoints_.empty()) return {};

@@ -2,12 +2,16 @@
 // first. The run loop moves the robot along it; planners replace it.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "geometry/collision/collision_checker.h"
 #include "geometry/exact/primitives.h"
 
 namespace replan::planners {
+
+// The summed lengths of the polyline's segments, in order.
+double polyline_length(std::span<const geometry::Point> points);
 
 class Path {
  public:

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "planners/core/path.h"
 #include "planners/core/sampling.h"
 
 namespace replan::planners {
@@ -66,13 +67,6 @@ std::vector<geometry::Point> chain_around(geometry::Point a, geometry::Point b,
     chain.push_back(p);
   }
   return chain;
-}
-
-// As Path::length() sums, without copying the chain into a Path.
-double chain_length(const std::vector<geometry::Point>& chain) {
-  double total = 0;
-  for (std::size_t i = 1; i < chain.size(); ++i) total += distance(chain[i - 1], chain[i]);
-  return total;
 }
 
 }  // namespace
@@ -219,8 +213,8 @@ std::optional<EpnPath> repair(const EpnPath& parent, const EpnOperatorTools& too
       geometry::Point{box.max.x + m, box.max.y + m}, geometry::Point{box.min.x - m, box.max.y + m}};
   const std::vector<geometry::Point> left = chain_around(a, b, corners, 1);
   const std::vector<geometry::Point> right = chain_around(a, b, corners, -1);
-  const double left_length = chain_length(left);
-  const double right_length = chain_length(right);
+  const double left_length = polyline_length(left);
+  const double right_length = polyline_length(right);
   bool take_left = left.size() > 2;
   if (left.size() > 2 && right.size() > 2) {
     take_left = tools.random.chance(right_length / (left_length + right_length));
